@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.20)
+project(sphflume LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# -O3 without -ffast-math: results must not depend on the compiler reordering sums.
+# Built where it runs (make builds on the user's machine), so -march=native is safe; no
+# -ffast-math, so sums are not reordered behind our back (-fno-math-errno only lets sqrt inline).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=native -fno-math-errno")
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Boost REQUIRED COMPONENTS unit_test_framework iostreams system filesystem)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+# The library: solver core, flume, wave theory, input/output. The CLI and tests link it.
+add_library(sphflume_core STATIC
+  src/sph/neighbour_grid.cpp
+  src/sph/solver.cpp
+  src/flume/flume_builder.cpp
+  src/flume/gauges.cpp
+  src/flume/piston.cpp
+  src/flume/simulation.cpp
+  src/flume/wave_heights.cpp
+  src/waves/dispersion.cpp
+  src/waves/wavemaker.cpp
+  src/waves/harmonics.cpp
+  src/io/scene.cpp
+  src/io/outputs.cpp
+  src/io/vtu_writer.cpp
+  src/io/plots.cpp
+)
+target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl
+  PkgConfig::TOMLPP nlohmann_json::nlohmann_json
+  Boost::iostreams Boost::system Boost::filesystem)
+target_compile_definitions(sphflume_core PUBLIC TOML_EXCEPTIONS=1)
+
+add_executable(sphflume
+  src/cli/main.cpp
+  src/cli/run_command.cpp
+  src/cli/theory_command.cpp
+  src/cli/bench_command.cpp
+)
+target_link_libraries(sphflume PRIVATE sphflume_core CLI11::CLI11)
+
+enable_testing()
+function(sphflume_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sphflume_core Boost::unit_test_framework)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
+    SPHFLUME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
+endfunction()
+sphflume_test(test_kernels tests/unit/test_kernels.cpp)
+sphflume_test(test_neighbours tests/unit/test_neighbours.cpp)
+sphflume_test(test_eos tests/unit/test_eos.cpp)
+sphflume_test(test_waves tests/unit/test_waves.cpp)
+sphflume_test(test_gauges tests/unit/test_gauges.cpp)
+sphflume_test(test_scene_errors tests/unit/test_scene_errors.cpp)
+sphflume_test(test_still_tank tests/regression/test_still_tank.cpp)
+sphflume_test(test_piston_wave tests/regression/test_piston_wave.cpp)
+set_tests_properties(test_scene_errors PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

@@ -1,0 +1,56 @@
+# sphflume: the user's front door. `make demo` and `make test` do all set-up on a fresh
+# Debian 12 machine (they install what is missing, configure and build).
+BUILD   ?= build
+OUT     ?= out
+JOBS    ?= $(shell nproc)
+SPHFLUME = $(BUILD)/sphflume
+STUDIES  = $(patsubst studies/%/,%,$(sort $(dir $(wildcard studies/*/study.mk))))
+
+.PHONY: all deps build demo test bench report studies clean help $(addprefix study-,$(STUDIES))
+
+all: build
+
+help:
+	@echo "make demo      install, build, run scenes/demo.toml into $(OUT)/demo/ (figures included)"
+	@echo "make test      install, build, run every test (ctest)"
+	@echo "make bench     throughput and effect costs; writes $(OUT)/bench/bench.json"
+	@echo "make report    build $(OUT)/report/report.pdf (installs TeX on first use)"
+	@echo "make studies   run every study;  make study-<name> runs one ($(if $(STUDIES),$(STUDIES),none yet))"
+	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
+
+deps:
+	@tools/install-deps.sh
+
+$(BUILD)/CMakeCache.txt: | deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: deps $(BUILD)/CMakeCache.txt
+	@cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	$(SPHFLUME) run scenes/demo.toml --out $(OUT)/demo
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j 1
+
+bench: build
+	$(SPHFLUME) bench --json $(OUT)/bench/bench.json
+
+report: build
+	@tools/install-deps.sh report
+	@test -f $(OUT)/demo/summary.json || $(MAKE) demo
+	@mkdir -p $(OUT)/report
+	cd report && TEXINPUTS=.:../$(OUT)//: latexmk -pdf -interaction=nonstopmode -halt-on-error \
+	  -outdir=../$(OUT)/report report.tex >../$(OUT)/report/latexmk.log 2>&1 \
+	  || (tail -n 40 ../$(OUT)/report/latexmk.log; exit 1)
+	@echo "written $(OUT)/report/report.pdf"
+
+studies: $(addprefix study-,$(STUDIES))
+	@$(if $(STUDIES),true,echo "no studies yet: they arrive with issues 4-7")
+
+# Each study folder has a study.mk defining how to run it (see studies/README.md).
+$(addprefix study-,$(STUDIES)): study-%: build
+	$(MAKE) -f studies/$*/study.mk SPHFLUME=$(SPHFLUME) OUT=$(OUT)/studies/$* run
+
+clean:
+	rm -rf $(BUILD) $(OUT)

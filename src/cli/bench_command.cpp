@@ -1,0 +1,115 @@
+// `sphflume bench`: throughput of the solver on the demo scene at two sizes and thread
+// counts, and the cost of each optional effect. Each figure is the best of several timed
+// repetitions after a warm-up, so other load on the machine inflates it as little as possible.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "flume/flume.hpp"
+#include "io/outputs.hpp"
+#include "io/scene.hpp"
+
+namespace cli {
+
+namespace {
+struct BenchArgs {
+  std::string scene = "scenes/demo.toml";
+  std::string json_out = "out/bench/bench.json";
+  std::vector<int> rows{10, 32};
+  std::vector<int> threads{1, 2};
+  int repeats = 3;
+  double seconds = 1.5;  // wall time per repetition, roughly
+};
+
+struct Measure { double steps_per_s, particle_steps_per_s, pairs_per_s, bytes_per_particle; std::size_t particles; };
+
+using Variant = std::function<void(flume::FlumeSpec&)>;
+
+Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}) {
+  flume::FlumeSpec spec = io::load_scene(a.scene, {"resolution.particles_per_depth=" + std::to_string(rows)});
+  if (variant) variant(spec);
+  omp_set_num_threads(threads);
+  Measure best{0, 0, 0, 0, 0};
+  for (int r = 0; r < a.repeats; ++r) {
+    flume::Flume fl(spec);  // a fresh start each time: same state, same work
+    auto& s = fl.solver();
+    for (int k = 0; k < 20; ++k) s.step();  // warm-up: caches, page faults, first sort
+    const auto t0 = std::chrono::steady_clock::now();
+    long steps = 0;
+    double pairs = 0, elapsed = 0;
+    while (elapsed < a.seconds || steps < 10) {
+      s.step();
+      pairs += static_cast<double>(s.last_pair_count());
+      ++steps;
+      elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    if (!s.health().ok) throw std::runtime_error("bench run went unstable: " + s.health().detail);
+    const std::size_t n = fl.fluid_count() + fl.wall_count();
+    const double sps = steps / elapsed;
+    if (sps > best.steps_per_s)
+      best = {sps, sps * n, pairs / elapsed, static_cast<double>(s.bytes_allocated()) / n, n};
+  }
+  return best;
+}
+}  // namespace
+
+Action add_bench_command(CLI::App& app) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* b = app.add_subcommand("bench", "Throughput (particle-steps/s, pairs/s, bytes/particle) and the cost of each effect");
+  b->add_option("--scene", a->scene, "Scene to measure (default scenes/demo.toml)");
+  b->add_option("--rows", a->rows, "Particles per depth to measure (default 10 32: about 5,000 and 50,000 water particles)");
+  b->add_option("--threads", a->threads, "Thread counts (default 1 2)");
+  b->add_option("--repeats", a->repeats, "Repetitions per figure; the best is kept")->check(CLI::Range(1, 100));
+  b->add_option("--seconds", a->seconds, "Wall time per repetition [s]")->check(CLI::PositiveNumber);
+  b->add_option("--json", a->json_out, "Where to write the figures as JSON");
+  return [a]() -> int {
+    nlohmann::json out;
+    out["scene"] = a->scene;
+    out["throughput"] = nlohmann::json::array();
+    std::printf("sphflume bench: %s (thesis scheme), best of %d x %.1f s\n\n", a->scene.c_str(), a->repeats, a->seconds);
+    std::printf("%10s %8s %16s %16s %14s %10s\n", "particles", "threads", "particle-steps/s", "pairs/s", "bytes/particle", "steps/s");
+    for (int rows : a->rows)
+      for (int th : a->threads) {
+        const Measure m = measure(*a, rows, th);
+        std::printf("%10zu %8d %16.3e %16.3e %14.0f %10.1f\n", m.particles, th, m.particle_steps_per_s, m.pairs_per_s,
+                    m.bytes_per_particle, m.steps_per_s);
+        out["throughput"].push_back({{"rows", rows}, {"particles", m.particles}, {"threads", th},
+                                     {"particle_steps_per_s", m.particle_steps_per_s}, {"pairs_per_s", m.pairs_per_s},
+                                     {"bytes_per_particle", m.bytes_per_particle}, {"steps_per_s", m.steps_per_s}});
+      }
+    // Cost of each optional effect, at the first size and the largest thread count.
+    const int rows = a->rows.front(), th = a->threads.back();
+    struct Named { const char* name; Variant change; };
+    const std::vector<Named> variants{
+        {"thesis preset (baseline)", {}},
+        {"without artificial_viscosity", [](flume::FlumeSpec& s) { s.artificial_viscosity = false; }},
+        {"with energy equation", [](flume::FlumeSpec& s) { s.energy = true; }},
+        {"without gravity", [](flume::FlumeSpec& s) { s.gravity = false; }},
+        {"gaussian kernel instead of cubic spline", [](flume::FlumeSpec& s) { s.kernel = sph::KernelType::Gaussian; }},
+    };
+    std::printf("\nCost of each optional effect (%d particles per depth, %d threads): time per step relative to the baseline\n", rows, th);
+    out["effects"] = nlohmann::json::array();
+    double base = 0;
+    for (const auto& v : variants) {
+      const Measure m = measure(*a, rows, th, v.change);
+      const double t_step = 1.0 / m.steps_per_s;
+      if (base == 0) base = t_step;
+      std::printf("  %-42s %9.3f ms/step  %+6.1f %%\n", v.name, 1e3 * t_step, 100.0 * (t_step / base - 1.0));
+      out["effects"].push_back({{"variant", v.name}, {"ms_per_step", 1e3 * t_step}, {"relative_cost", t_step / base - 1.0}});
+    }
+    std::filesystem::create_directories(std::filesystem::path(a->json_out).parent_path());
+    io::write_text_atomically(a->json_out, out.dump(2) + "\n");
+    std::printf("\nwritten %s\n", a->json_out.c_str());
+    return exit_ok;
+  };
+}
+
+}  // namespace cli

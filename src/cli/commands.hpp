@@ -1,0 +1,20 @@
+// The subcommands of the `sphflume` executable. Each registers its options on the app and
+// returns a function that runs it and gives the process exit code.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace cli {
+
+// Exit codes, documented in `sphflume --help` and the README.
+constexpr int exit_ok = 0;
+constexpr int exit_error = 1;       // an unexpected failure (I/O, internal)
+constexpr int exit_bad_input = 2;   // bad scene or arguments: nothing was written
+constexpr int exit_unstable = 3;    // the run went unstable; summary.json says where and why
+
+using Action = std::function<int()>;
+Action add_run_command(CLI::App& app);
+Action add_theory_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
+
+}  // namespace cli

@@ -1,0 +1,47 @@
+// sphflume: a verification-driven 2-D SPH numerical wave flume.
+#include <iostream>
+#include <map>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sphflume - 2-D weakly-compressible SPH numerical wave flume (thesis scheme: cubic spline,\n"
+      "continuity, Tait EOS, Monaghan artificial viscosity, Lennard-Jones walls, leap-frog).\n\n"
+      "Subcommands:\n"
+      "  run SCENE.toml --out DIR   run a scene; writes summary.json, gauges.csv, energy.csv,\n"
+      "                             frames/ (VTU + frames.pvd for ParaView), gauges.png, snapshot.png\n"
+      "  theory dispersion|biesel   linear wave theory, JSON on stdout\n"
+      "  bench                      throughput of the solver and the cost of each effect\n\n"
+      "Exit codes: 0 ok, 1 unexpected error, 2 bad scene or arguments (nothing written),\n"
+      "3 the run went unstable (summary.json has status \"unstable\" and the diagnostic).",
+      "sphflume"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, cli::Action> actions;
+  auto add = [&](cli::Action (*f)(CLI::App&)) {
+    const std::size_t before = app.get_subcommands({}).size();
+    cli::Action a = f(app);
+    actions[app.get_subcommands({})[before]] = a;
+  };
+  add(cli::add_run_command);
+  add(cli::add_theory_command);
+  add(cli::add_bench_command);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : cli::exit_bad_input;
+  }
+  for (auto& [sub, action] : actions)
+    if (sub->parsed()) {
+      try {
+        return action();
+      } catch (const CLI::ParseError& e) {
+        return sub->exit(e) == 0 ? 0 : cli::exit_bad_input;
+      } catch (const std::exception& e) {
+        std::cerr << "sphflume: error: " << e.what() << "\n";
+        return cli::exit_error;
+      }
+    }
+  return cli::exit_error;
+}

@@ -1,0 +1,58 @@
+// A built flume: the solver with its particles, plus what the flume knows about its own
+// geometry (bed, walls, obstacles, gauges) to measure the run.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "flume/flume_spec.hpp"
+#include "flume/piston.hpp"
+#include "sph/solver.hpp"
+
+namespace flume {
+
+// Default Lennard-Jones strength D = lj_strength_factor g d: Monaghan (1994) asks for D of
+// the order of the largest squared velocity; 5 g d (as in SPHysics for waves and dam
+// breaks) holds the bottom layer up against the weight of the column at rest.
+constexpr double lj_strength_factor = 5.0;
+
+class Flume {
+ public:
+  explicit Flume(const FlumeSpec& spec);
+
+  const FlumeSpec& spec() const { return spec_; }
+  sph::Solver& solver() { return *solver_; }
+  const sph::Solver& solver() const { return *solver_; }
+  double spacing() const { return spec_.spacing_m; }
+  double smoothing_length() const { return spec_.smoothing_ratio * spec_.spacing_m; }
+  double sound_speed() const { return solver_->config().eos.c0; }
+  double bed_y(double x) const;            // bed surface height at x [m]
+  double still_level() const { return spec_.depth_m; }
+  double paddle_x(double t) const;         // face of the paddle's wall-particle line [m]
+  // Fluid particles inside a wall, under the bed or behind the paddle or far wall.
+  long wall_penetrations() const;
+  double max_fluid_speed() const;  // [m/s]
+  std::size_t fluid_count() const { return solver_->fluid().size(); }
+  std::size_t wall_count() const { return solver_->walls().size(); }
+  // Elevations at the gauges (above each gauge's zero) and velocities at the probes, now.
+  std::vector<double> gauge_elevations() const;
+  // Zeroes every gauge on the water as it is now, as a laboratory zeroes its gauges on the
+  // still water before the paddle starts; run() does this after settling.
+  void zero_gauges();
+  const std::vector<double>& gauge_zeros() const { return gauge_zero_; }
+  std::vector<double> probe_velocities() const;  // u, v per probe
+  // Energy per metre of flume width [J/m]: kinetic, potential (from y = 0) and the elastic
+  // energy the weakly-compressible fluid stores by compression (Tait EOS).
+  struct Energy { double kinetic, potential, elastic; double total() const { return kinetic + potential + elastic; } };
+  Energy energy() const;
+
+ private:
+  FlumeSpec spec_;
+  std::unique_ptr<PistonMotion> piston_;
+  std::vector<std::vector<Point>> solid_lines_;
+  std::vector<double> gauge_zero_;  // still-water reading of each gauge [m]  // obstacles' wall-particle polygons
+  std::unique_ptr<sph::Solver> solver_;
+};
+
+bool point_in_polygon(const std::vector<Point>& poly, double x, double y);
+
+}  // namespace flume

@@ -1,0 +1,283 @@
+// Builds the particles of a flume (thesis sec. II): a staggered lattice of water
+// (Dalrymple & Knio 2000) at hydrostatic density, a line of wall particles for the bed,
+// the far wall, the piston paddle and each obstacle, all placed half a spacing outside the
+// solid surface so that the first water particles sit one spacing r0 = dx from them.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "flume/flume.hpp"
+#include "flume/gauges.hpp"
+#include "sph/neighbour_grid.hpp"
+
+namespace flume {
+namespace {
+
+double interpolate_bed(const std::vector<Point>& bed, double x) {
+  if (bed.empty()) return 0.0;
+  if (x <= bed.front().x) return bed.front().y;
+  if (x >= bed.back().x) return bed.back().y;
+  for (std::size_t k = 1; k < bed.size(); ++k)
+    if (x <= bed[k].x) {
+      const double s = (x - bed[k - 1].x) / (bed[k].x - bed[k - 1].x);
+      return bed[k - 1].y + s * (bed[k].y - bed[k - 1].y);
+    }
+  return bed.back().y;
+}
+
+// Points every `step` of arc length along an open polyline (both ends included).
+void sample_polyline(const std::vector<Point>& line, double step, bool closed,
+                     std::vector<Point>& out) {
+  std::vector<Point> pts = line;
+  if (closed) pts.push_back(line.front());
+  double carry = 0;  // arc length since the last sample
+  out.push_back(pts.front());
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const double dx = pts[k].x - pts[k - 1].x, dy = pts[k].y - pts[k - 1].y;
+    const double len = std::hypot(dx, dy);
+    double s = step - carry;
+    while (s <= len + 1e-12) {
+      out.push_back({pts[k - 1].x + dx * s / len, pts[k - 1].y + dy * s / len});
+      s += step;
+    }
+    carry = len - (s - step);
+  }
+  if (closed && !out.empty() && out.size() > 1 &&
+      std::hypot(out.back().x - out.front().x, out.back().y - out.front().y) < 0.5 * step)
+    out.pop_back();
+}
+
+double signed_area(const std::vector<Point>& p) {
+  double a = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Point& u = p[k];
+    const Point& v = p[(k + 1) % p.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return 0.5 * a;
+}
+
+// Moves each edge of a counter-clockwise polygon inward by d and intersects neighbours.
+std::vector<Point> inset_polygon(std::vector<Point> p, double d) {
+  if (signed_area(p) < 0) std::reverse(p.begin(), p.end());
+  const std::size_t n = p.size();
+  std::vector<Point> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point& a = p[(k + n - 1) % n];
+    const Point& b = p[k];
+    const Point& c = p[(k + 1) % n];
+    // Inward normals of edges a->b and b->c (left of the edge for a CCW polygon).
+    const double l1 = std::hypot(b.x - a.x, b.y - a.y), l2 = std::hypot(c.x - b.x, c.y - b.y);
+    const double n1x = -(b.y - a.y) / l1, n1y = (b.x - a.x) / l1;
+    const double n2x = -(c.y - b.y) / l2, n2y = (c.x - b.x) / l2;
+    // Offset corner b + d (n1 + n2) / (1 + n1.n2) lies on both shifted edges.
+    const double dot = n1x * n2x + n1y * n2y;
+    const double s = d / std::max(1.0 + dot, 1e-6);
+    out[k] = {b.x + s * (n1x + n2x), b.y + s * (n1y + n2y)};
+  }
+  return out;
+}
+
+}  // namespace
+
+bool point_in_polygon(const std::vector<Point>& poly, double x, double y) {
+  bool inside = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Point& a = poly[i];
+    const Point& b = poly[j];
+    if ((a.y > y) != (b.y > y) && x < (b.x - a.x) * (y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+  }
+  return inside;
+}
+
+double Flume::bed_y(double x) const { return interpolate_bed(spec_.bed, x); }
+
+double Flume::paddle_x(double t) const {
+  const double dx = spec_.spacing_m;
+  return -0.5 * dx + (piston_ ? (*piston_)(t).dx : 0.0);
+}
+
+Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
+  const double dx = spec_.spacing_m, h = spec_.smoothing_ratio * dx, d = spec_.depth_m;
+  const double L = spec_.length_m, ws = spec_.wall_spacing_ratio * dx;
+  if (!(dx > 0) || !(d > 0) || !(L > 0)) throw std::invalid_argument("flume: depth, length and spacing must be positive");
+  if (spec_.wavemaker.type == WavemakerSpec::Type::Piston)
+    piston_ = std::make_unique<PistonMotion>(spec_.wavemaker);
+
+  // How far the paddle can move back from rest: the bed must reach beyond it.
+  double travel = 0;
+  if (piston_) {
+    travel = 0.5 * spec_.wavemaker.stroke_m;
+    for (double x : spec_.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
+  }
+  const double x_left = -0.5 * dx, x_right = L + 0.5 * dx;
+  const double x_bed_start = x_left - travel - 2 * dx;
+
+  // Walls. Body 0 is fixed (bed, far wall, obstacles), body 1 is the paddle.
+  sph::WallParticles walls;
+  std::vector<Point> bed_line;
+  {
+    std::vector<Point> line;
+    line.push_back({x_bed_start, interpolate_bed(spec_.bed, x_bed_start) - 0.5 * dx});
+    for (const Point& p : spec_.bed)
+      if (p.x > x_bed_start && p.x < x_right) line.push_back({p.x, p.y - 0.5 * dx});
+    line.push_back({x_right, interpolate_bed(spec_.bed, x_right) - 0.5 * dx});
+    sample_polyline(line, ws, false, bed_line);
+  }
+  for (const Point& p : bed_line) walls.add(p.x, p.y, 0);
+  const double top = spec_.wall_height_m;
+  for (double y = interpolate_bed(spec_.bed, x_right) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
+    walls.add(x_right, y, 0);
+  const std::uint16_t paddle_body = piston_ ? 1 : 0;
+  for (double y = interpolate_bed(spec_.bed, x_left) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
+    walls.add(x_left, y, paddle_body);
+  for (const ObstacleSpec& o : spec_.obstacles) {
+    solid_lines_.push_back(inset_polygon(o.polygon, 0.5 * dx));
+    std::vector<Point> pts;
+    sample_polyline(solid_lines_.back(), ws, true, pts);
+    for (const Point& p : pts) walls.add(p.x, p.y, 0);
+  }
+
+  // Physics.
+  sph::PhysicsConfig cfg;
+  cfg.kernel = spec_.kernel;
+  cfg.spacing_m = dx;
+  cfg.smoothing_length_m = h;
+  cfg.eos.rho0 = spec_.density_kgpm3;
+  const double g = spec_.g_mps2;
+  const double v_scale = std::max(std::sqrt(g * d), piston_ ? piston_->max_speed_mps() : 0.0);
+  cfg.eos.c0 = spec_.sound_speed_mps ? *spec_.sound_speed_mps : spec_.mach_factor * v_scale;
+  if (spec_.gravity) cfg.gravity = sph::Gravity{g};
+  if (spec_.artificial_viscosity) cfg.artificial_viscosity = sph::ArtificialViscosity{spec_.av_alpha, spec_.av_beta};
+  if (spec_.lennard_jones_wall) {
+    sph::LennardJonesWall lj;
+    lj.D = spec_.lj_strength_m2ps2 ? *spec_.lj_strength_m2ps2 : lj_strength_factor * g * d;
+    lj.r0 = dx;
+    cfg.lennard_jones_wall = lj;
+  }
+  cfg.energy = spec_.energy;
+  cfg.time_step = spec_.time_step;
+  cfg.max_density_deviation = spec_.max_density_deviation;
+  double ymin = 0;
+  for (const Point& p : bed_line) ymin = std::min(ymin, p.y);
+  cfg.domain = {x_bed_start - 4 * h, ymin - 4 * h, x_right + 4 * h,
+                std::max(top, d) + 2 * d + 4 * h};
+
+  // Water: a lattice filling [0, L] x [bed, d], staggered rows shifted by dx/2, kept where
+  // it is at least 0.75 dx from every wall particle and outside every obstacle.
+  sph::NeighbourGrid wall_grid(cfg.domain.xmin, cfg.domain.ymin, cfg.domain.xmax, cfg.domain.ymax, dx);
+  std::vector<std::uint32_t> perm;
+  wall_grid.sort(walls.x.data(), walls.y.data(), walls.size(), perm);
+  std::vector<double> wx(walls.size()), wy(walls.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) { wx[k] = walls.x[perm[k]]; wy[k] = walls.y[perm[k]]; }
+  const bool staggered = spec_.arrangement == "staggered";
+  const double min_gap2 = 0.75 * 0.75 * dx * dx;
+  std::vector<Point> water;
+  double ymin_bed = 0;
+  for (const Point& p : spec_.bed) ymin_bed = std::min(ymin_bed, p.y);
+  const long rows = static_cast<long>(std::floor((d - ymin_bed) / dx + 1e-9));
+  for (long j = 0; j < rows; ++j) {
+    const double y = d - (j + 0.5) * dx;  // rows counted down from the surface
+    const double shift = (staggered && (j % 2 == 1)) ? 0.5 * dx : 0.0;
+    const double x_first = 0.5 * dx + shift, x_last = L - 0.5 * dx - shift;
+    for (long i = 0;; ++i) {
+      const double x = x_first + static_cast<double>(i) * dx;
+      if (x > x_last + 1e-9 * dx) break;
+      if (y <= interpolate_bed(spec_.bed, x)) continue;
+      bool blocked = false;
+      for (const auto& s : spec_.obstacles) blocked = blocked || point_in_polygon(s.polygon, x, y);
+      if (blocked) continue;
+      wall_grid.for_each_candidate_range(x, y, [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t k = b; k < e && !blocked; ++k) {
+          const double rx = x - wx[k], ry = y - wy[k];
+          blocked = rx * rx + ry * ry < min_gap2;
+        }
+      });
+      if (!blocked) water.push_back({x, y});
+    }
+  }
+  sph::FluidParticles fluid;
+  fluid.resize(water.size(), spec_.energy);
+  fluid.mass = spec_.density_kgpm3 * dx * dx;
+  for (std::size_t i = 0; i < water.size(); ++i) {
+    fluid.x[i] = water[i].x;
+    fluid.y[i] = water[i].y;
+    fluid.vx[i] = fluid.vy[i] = 0;
+    fluid.rho[i] = cfg.eos.hydrostatic_density(d - water[i].y, spec_.gravity ? g : 0.0);
+    fluid.id[i] = static_cast<std::uint32_t>(i);
+  }
+  if (fluid.size() == 0) throw std::invalid_argument("flume: no water particles fit the tank");
+
+  std::vector<sph::BodyMotion> motions(2);
+  if (piston_) {
+    const PistonMotion* pm = piston_.get();
+    motions[1] = [pm](double t) { return (*pm)(t); };
+  }
+  solver_ = std::make_unique<sph::Solver>(cfg, std::move(fluid), std::move(walls), std::move(motions));
+}
+
+long Flume::wall_penetrations() const {
+  const auto& f = solver_->fluid();
+  const double dx = spec_.spacing_m;
+  const double xl = paddle_x(solver_->time()), xr = spec_.length_m + 0.5 * dx;
+  long n = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double x = f.x[i], y = f.y[i];
+    bool in = x < xl || x > xr || y < bed_y(x) - 0.5 * dx;
+    for (const auto& s : solid_lines_) in = in || point_in_polygon(s, x, y);
+    n += in;
+  }
+  return n;
+}
+
+double Flume::max_fluid_speed() const {
+  const auto& f = solver_->fluid();
+  double v2 = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) v2 = std::max(v2, f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
+  return std::sqrt(v2);
+}
+
+std::vector<double> Flume::gauge_elevations() const {
+  std::vector<double> out;
+  const double h = smoothing_length();
+  for (std::size_t k = 0; k < spec_.gauges.size(); ++k) {
+    const GaugeSpec& g = spec_.gauges[k];
+    out.push_back(free_surface_elevation(solver_->fluid(), spec_.kernel, h, spec_.spacing_m, g.x_m,
+                                         bed_y(g.x_m), still_level()).elevation_m -
+                  (k < gauge_zero_.size() ? gauge_zero_[k] : 0.0));
+  }
+  return out;
+}
+
+void Flume::zero_gauges() {
+  gauge_zero_.clear();
+  gauge_zero_ = gauge_elevations();
+}
+
+std::vector<double> Flume::probe_velocities() const {
+  std::vector<double> out;
+  for (const ProbeSpec& p : spec_.probes) {
+    const ProbeSample v = probe(solver_->fluid(), solver_->config().eos, spec_.kernel, smoothing_length(), p.x_m, p.y_m);
+    out.push_back(v.u);
+    out.push_back(v.v);
+  }
+  return out;
+}
+
+Flume::Energy Flume::energy() const {
+  const auto& f = solver_->fluid();
+  const double g = spec_.g_mps2;
+  // Summed in id order so the value does not depend on the cell ordering of the moment.
+  std::vector<std::uint32_t> by_id(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) by_id[f.id[i]] = static_cast<std::uint32_t>(i);
+  const sph::TaitEOS& eos = solver_->config().eos;
+  Energy e{0, 0, 0};
+  for (std::uint32_t i : by_id) {
+    e.kinetic += 0.5 * f.mass * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
+    e.potential += f.mass * g * f.y[i];
+    e.elastic += f.mass * eos.elastic_energy(f.rho[i]);
+  }
+  return e;
+}
+
+}  // namespace flume

@@ -1,0 +1,86 @@
+// What a flume is, as plain data: the scene file is read into this (src/io/scene.cpp) and
+// the builder turns it into particles (flume_builder.cpp). SI units throughout.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sph/solver.hpp"
+
+namespace flume {
+
+struct Point { double x, y; };
+
+struct WavemakerSpec {
+  enum class Type { None, Piston } type = Type::None;
+  double period_s = 0;        // regular motion X(t) = S/2 sin(omega t)
+  double stroke_m = 0;        // full excursion S (given, or from height_m via Biesel)
+  std::optional<double> height_m;  // target height; the stroke is derived if given
+  double ramp_periods = 0;    // smooth start over this many periods
+  std::string trajectory_csv; // measured paddle displacement (t, x) instead of the sine
+  std::vector<double> trajectory_t, trajectory_x;
+};
+
+struct ObstacleSpec {
+  std::string name;
+  std::vector<Point> polygon;  // outline of the solid, counter-clockwise after building
+};
+
+struct GaugeSpec {
+  std::string name;
+  std::string x_text;  // as written: "3.2" or "1.5L"
+  double x_m = 0;      // resolved position
+};
+
+struct ProbeSpec {
+  std::string name;
+  double x_m = 0, y_m = 0;
+};
+
+struct OutputSpec {
+  double gauge_interval_s = 0.02;
+  double frame_interval_s = 1.0;
+  double energy_interval_s = 0.1;
+  std::vector<std::string> frame_fields{"position", "velocity", "pressure", "density", "kind"};
+};
+
+struct FlumeSpec {
+  std::string name;
+  std::string source;              // the scene file it came from
+  double duration_s = 0;
+  double settle_s = 3.0;           // damped settling before t = 0 (walls at rest)
+  double settle_timescale_s = 0.1;  // velocity relaxation time while settling
+  // Fluid
+  double depth_m = 0;              // still-water depth over the flat bed
+  double density_kgpm3 = 1000.0;
+  std::string arrangement = "staggered";  // or "square"
+  // Resolution
+  double spacing_m = 0;            // initial particle spacing dx = depth / rows
+  double smoothing_ratio = 1.2;    // h / dx
+  // Tank
+  double length_m = 0;             // from the paddle's rest position to the far wall
+  double wall_height_m = 0;        // top of the walls above the bed
+  std::vector<Point> bed;          // bed surface polyline; empty = flat at y = 0
+  double wall_spacing_ratio = 1.0; // wall-particle spacing / dx
+  WavemakerSpec wavemaker;
+  std::vector<ObstacleSpec> obstacles;
+  std::vector<GaugeSpec> gauges;
+  std::vector<ProbeSpec> probes;
+  // Physics (resolved from the preset and the scene's effect list)
+  sph::KernelType kernel = sph::KernelType::CubicSpline;
+  bool artificial_viscosity = true;
+  double av_alpha = 0.1, av_beta = 0.0;  // thesis preset: see README "Choices"
+  bool gravity = true;
+  double g_mps2 = 9.81;
+  bool lennard_jones_wall = true;
+  std::optional<double> lj_strength_m2ps2;  // D; default 5 g depth
+  bool energy = false;
+  double mach_factor = 10.0;       // c0 = mach_factor x max(sqrt(g d), paddle speed)
+  std::optional<double> sound_speed_mps;  // overrides the rule above
+  sph::TimeStepControl time_step;
+  double max_density_deviation = 0.2;
+  std::string preset = "thesis";
+  OutputSpec output;
+};
+
+}  // namespace flume

@@ -1,0 +1,50 @@
+#include "flume/piston.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace flume {
+
+PistonMotion::PistonMotion(const WavemakerSpec& s)
+    : half_stroke_(0.5 * s.stroke_m),
+      omega_(s.period_s > 0 ? 2.0 * std::numbers::pi / s.period_s : 0.0),
+      ramp_s_(s.ramp_periods * s.period_s), t_(s.trajectory_t), x_(s.trajectory_x) {}
+
+sph::RigidState PistonMotion::operator()(double t) const {
+  sph::RigidState r;
+  if (!t_.empty()) {
+    // Linear interpolation of the record; held at its ends.
+    if (t <= t_.front()) { r.dx = x_.front(); return r; }
+    if (t >= t_.back()) { r.dx = x_.back(); return r; }
+    const auto it = std::upper_bound(t_.begin(), t_.end(), t);
+    const std::size_t k = static_cast<std::size_t>(it - t_.begin());
+    const double slope = (x_[k] - x_[k - 1]) / (t_[k] - t_[k - 1]);
+    r.dx = x_[k - 1] + slope * (t - t_[k - 1]);
+    r.vx = slope;
+    return r;
+  }
+  // Ramp w(t) = (1 - cos(pi t / t_r)) / 2 for t < t_r: X and dX/dt start from zero.
+  double w = 1.0, dw = 0.0;
+  if (ramp_s_ > 0 && t < ramp_s_) {
+    w = 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_s_));
+    dw = 0.5 * std::numbers::pi / ramp_s_ * std::sin(std::numbers::pi * t / ramp_s_);
+  }
+  const double s = std::sin(omega_ * t), c = std::cos(omega_ * t);
+  r.dx = half_stroke_ * s * w;
+  r.vx = half_stroke_ * (omega_ * c * w + s * dw);
+  return r;
+}
+
+double PistonMotion::max_speed_mps() const {
+  if (!t_.empty()) {
+    double m = 0;
+    for (std::size_t k = 1; k < t_.size(); ++k)
+      m = std::max(m, std::abs((x_[k] - x_[k - 1]) / (t_[k] - t_[k - 1])));
+    return m;
+  }
+  // |dX/dt| <= S/2 (omega + pi/(2 t_r)) bounds the ramped motion too.
+  return half_stroke_ * (omega_ + (ramp_s_ > 0 ? 0.5 * std::numbers::pi / ramp_s_ : 0.0));
+}
+
+}  // namespace flume

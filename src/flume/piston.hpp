@@ -1,0 +1,23 @@
+// Piston wavemaker motion: X(t) = (S/2) sin(omega t) times a smooth ramp, or a measured
+// displacement record interpolated linearly (thesis sec. II, piston wavemaker).
+#pragma once
+#include <vector>
+
+#include "flume/flume_spec.hpp"
+#include "sph/solver.hpp"
+
+namespace flume {
+
+class PistonMotion {
+ public:
+  explicit PistonMotion(const WavemakerSpec& spec);
+  // Displacement from rest [m] and velocity [m/s] at time t.
+  sph::RigidState operator()(double t) const;
+  double max_speed_mps() const;  // largest |dX/dt|, for the sound-speed rule
+
+ private:
+  double half_stroke_ = 0, omega_ = 0, ramp_s_ = 0;
+  std::vector<double> t_, x_;  // trajectory record, if any
+};
+
+}  // namespace flume

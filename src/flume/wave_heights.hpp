@@ -1,0 +1,30 @@
+// Wave height at a gauge over the steady part of a regular piston-wave record, compared
+// with Biesel's linear theory. The steady window starts one period after the ramped front
+// has passed (front at the group celerity) and ends when the wave reflected by the far wall
+// can arrive, or at the end of the record.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flume/flume_spec.hpp"
+
+namespace flume {
+
+struct SteadyWaveHeight {
+  std::string gauge;
+  double x_m;
+  double t_from_s, t_to_s;     // window used (whole periods)
+  int periods;
+  double height_m;             // 2 x first-harmonic amplitude
+  double crossing_height_m;    // mean zero-up-crossing height in the same window
+  double biesel_height_m;
+  double ratio;                // height / Biesel
+};
+
+// Empty when the record holds no whole steady period at that gauge (reason says why).
+std::optional<SteadyWaveHeight> steady_wave_height(const FlumeSpec& spec, std::size_t gauge,
+                                                   const std::vector<double>& t,
+                                                   const std::vector<double>& eta, std::string* reason = nullptr);
+
+}  // namespace flume

@@ -1,0 +1,274 @@
+#include "io/outputs.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "flume/wave_heights.hpp"
+#include "io/vtu_writer.hpp"
+#include "waves/dispersion.hpp"
+#include "waves/wavemaker.hpp"
+
+namespace io {
+
+AtomicTextFile::AtomicTextFile(std::string path) : path_(std::move(path)), out_(path_ + ".part") {
+  if (!out_) throw std::runtime_error("cannot write " + path_ + ".part");
+  out_.precision(9);
+}
+
+void AtomicTextFile::commit() {
+  out_.close();
+  if (!out_) throw std::runtime_error("cannot write " + path_);
+  std::filesystem::rename(path_ + ".part", path_);
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  AtomicTextFile f(path);
+  f.out() << text;
+  f.commit();
+}
+
+RunWriter::RunWriter(const std::string& dir, const flume::Flume& flume, bool progress_bar)
+    : dir_(dir), progress_bar_(progress_bar), gauges_(dir + "/gauges.csv"), energy_(dir + "/energy.csv") {
+  const auto& spec = flume.spec();
+  gauges_.out() << "t";
+  for (const auto& g : spec.gauges) gauges_.out() << "," << g.name;
+  gauges_.out() << "\n";
+  gauge_eta.resize(spec.gauges.size());
+  energy_.out() << "t,kinetic,potential,total,elastic,max_speed\n";
+  if (!spec.probes.empty()) {
+    probes_ = std::make_unique<AtomicTextFile>(dir + "/probes.csv");
+    probes_->out() << "t";
+    for (const auto& p : spec.probes) probes_->out() << "," << p.name << "_u," << p.name << "_v";
+    probes_->out() << "\n";
+  }
+  if (spec.output.frame_interval_s > 0) std::filesystem::create_directories(dir + "/frames");
+}
+
+void RunWriter::on_gauges(const flume::Flume& f) {
+  const double t = f.solver().time();
+  const auto eta = f.gauge_elevations();
+  gauges_.out() << t;
+  for (std::size_t k = 0; k < eta.size(); ++k) {
+    gauges_.out() << "," << eta[k];
+    gauge_eta[k].push_back(eta[k]);
+  }
+  gauges_.out() << "\n";
+  gauge_t.push_back(t);
+  if (probes_) {
+    probes_->out() << t;
+    for (double v : f.probe_velocities()) probes_->out() << "," << v;
+    probes_->out() << "\n";
+  }
+}
+
+void RunWriter::on_energy(const flume::Flume& f) {
+  const auto e = f.energy();
+  energy_.out() << f.solver().time() << "," << e.kinetic << "," << e.potential << "," << e.total() << ","
+                << e.elastic << "," << f.max_fluid_speed() << "\n";
+}
+
+void RunWriter::on_frame(const flume::Flume& f, int index) {
+  std::ostringstream name;
+  name << "frame_" << std::setw(5) << std::setfill('0') << index << ".vtu";
+  write_vtu(dir_ + "/frames/" + name.str(), f.solver().fluid(), f.solver().walls(), f.solver().config().eos);
+  frames_.emplace_back(f.solver().time(), name.str());
+}
+
+void RunWriter::on_progress(const flume::Flume& f, double fraction, double wall_s) {
+  const double eta_s = fraction > 1e-6 ? wall_s * (1.0 - fraction) / fraction : 0.0;
+  const int pct = static_cast<int>(std::floor(100.0 * std::min(fraction, 1.0)));
+  if (progress_bar_) {
+    const int width = 30, filled = pct * width / 100;
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%%  t = %7.3f s  %6.1f s elapsed  ETA %6.1f s", filled,
+                 "##############################", width - filled, "", pct, f.solver().time(), wall_s, eta_s);
+    if (fraction >= 1.0) std::fprintf(stderr, "\n");
+  } else {
+    if (wall_s - last_printed_s_ < 10.0 && fraction < 1.0) return;
+    last_printed_s_ = wall_s;
+    std::fprintf(stderr, "sphflume: %3d%%  t = %.3f s  step %ld  %.1f s elapsed  ETA %.1f s\n", pct,
+                 f.solver().time(), f.solver().steps(), wall_s, eta_s);
+  }
+}
+
+void RunWriter::finish() {
+  gauges_.commit();
+  energy_.commit();
+  if (probes_) probes_->commit();
+  if (!frames_.empty()) write_pvd(dir_ + "/frames/frames.pvd", frames_);
+}
+
+nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, int threads) {
+  using nlohmann::json;
+  const auto& spec = fl.spec();
+  const auto& s = fl.solver();
+  const auto& cfg = s.config();
+  json j;
+  j["scene"] = spec.name;
+  j["scene_file"] = spec.source;
+  j["preset"] = spec.preset;
+  j["status"] = r.health.ok ? "ok" : "unstable";
+  if (!r.health.ok)
+    j["failure"] = {{"quantity", r.health.quantity}, {"detail", r.health.detail}, {"step", r.health.step},
+                    {"time_s", r.health.time_s}, {"particle", r.health.particle}, {"value", r.health.value}};
+  j["effects"] = cfg.effect_names();
+  j["particles"] = {{"fluid", fl.fluid_count()}, {"wall", fl.wall_count()}};
+  j["spacing_m"] = spec.spacing_m;
+  j["smoothing_ratio"] = spec.smoothing_ratio;
+  j["smoothing_length_m"] = fl.smoothing_length();
+  j["sound_speed_mps"] = cfg.eos.c0;
+  j["sound_speed_rule"] = spec.sound_speed_mps
+                              ? "given in the scene (physics.sound_speed_mps)"
+                              : "c0 = mach_factor x max(sqrt(g d), max paddle speed), mach_factor = " +
+                                    std::to_string(spec.mach_factor);
+  j["density_kgpm3"] = cfg.eos.rho0;
+  j["particle_mass_kgpm"] = s.fluid().mass;
+  if (cfg.artificial_viscosity)
+    j["artificial_viscosity"] = {{"alpha", cfg.artificial_viscosity->alpha}, {"beta", cfg.artificial_viscosity->beta},
+                                 {"eta2_over_h2", 0.01}};
+  if (cfg.lennard_jones_wall)
+    j["lennard_jones_wall"] = {{"strength_m2ps2", cfg.lennard_jones_wall->D}, {"r0_m", cfg.lennard_jones_wall->r0},
+                               {"p1", sph::LennardJonesWall::p1}, {"p2", sph::LennardJonesWall::p2}};
+  j["steps"] = r.steps;
+  j["settle"] = {{"duration_s", spec.settle_s}, {"timescale_s", spec.settle_timescale_s}, {"steps", r.settle_steps}};
+  j["simulated_time_s"] = s.time();
+  j["wall_time_s"] = r.wall_time_s;
+  // Settling steps count too: the wall time includes them.
+  const double particle_steps = static_cast<double>(fl.fluid_count() + fl.wall_count()) * (r.steps + r.settle_steps);
+  j["particle_steps"] = particle_steps;
+  j["particle_steps_per_s"] = r.wall_time_s > 0 ? particle_steps / r.wall_time_s : 0.0;
+  j["threads"] = threads;
+  j["max_density_deviation"] = s.max_density_deviation_seen();
+  j["wall_penetrations"] = r.max_wall_penetrations;
+  j["max_fluid_speed_mps"] = r.max_speed_mps;
+  j["final_max_fluid_speed_mps"] = r.final_max_speed_mps;
+  j["time_step"] = {{"min_s", r.time_step.min_dt_s}, {"max_s", r.time_step.max_dt_s},
+                    {"mean_s", r.time_step.mean_dt_s},
+                    {"steps_limited_by", {{"courant", r.time_step.limited_by_courant},
+                                          {"viscous", r.time_step.limited_by_viscous},
+                                          {"force", r.time_step.limited_by_force},
+                                          {"output_time", r.time_step.limited_by_output}}},
+                    {"courant", cfg.time_step.courant}, {"viscous", cfg.time_step.viscous},
+                    {"force", cfg.time_step.force}};
+  json gauges = json::array();
+  for (std::size_t k = 0; k < spec.gauges.size(); ++k) {
+    const auto& g = spec.gauges[k];
+    gauges.push_back({{"name", g.name}, {"x_m", g.x_m}, {"x", g.x_text},
+                      {"zero_offset_m", k < fl.gauge_zeros().size() ? fl.gauge_zeros()[k] : 0.0}});
+  }
+  j["gauges"] = gauges;
+  json probes = json::array();
+  for (const auto& p : spec.probes) probes.push_back({{"name", p.name}, {"x_m", p.x_m}, {"y_m", p.y_m}});
+  j["probes"] = probes;
+  const auto& wm = spec.wavemaker;
+  if (wm.type == flume::WavemakerSpec::Type::Piston) {
+    json w = {{"type", "piston"}};
+    if (!wm.trajectory_csv.empty()) w["trajectory_csv"] = wm.trajectory_csv;
+    if (wm.period_s > 0) {
+      const auto lw = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2);
+      w["period_s"] = wm.period_s;
+      w["wavelength_m"] = lw.wavelength_m;
+      w["kh"] = lw.kh;
+      w["group_celerity_mps"] = lw.group_celerity_mps;
+      if (wm.trajectory_csv.empty()) {
+        w["stroke_m"] = wm.stroke_m;
+        w["ramp_periods"] = wm.ramp_periods;
+        w["biesel_height_m"] = wm.stroke_m * waves::piston_height_over_stroke(lw.kh);
+      }
+    }
+    j["wavemaker"] = w;
+  }
+  return j;
+}
+
+}  // namespace io
+
+namespace io {
+
+nlohmann::json wave_heights_json(const flume::FlumeSpec& spec, const std::vector<double>& t,
+                                 const std::vector<std::vector<double>>& eta) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t k = 0; k < eta.size(); ++k) {
+    std::string why;
+    const auto h = flume::steady_wave_height(spec, k, t, eta[k], &why);
+    if (!h) {
+      out.push_back({{"gauge", spec.gauges[k].name}, {"skipped", why}});
+      continue;
+    }
+    out.push_back({{"gauge", h->gauge}, {"x_m", h->x_m}, {"window_s", {h->t_from_s, h->t_to_s}}, {"periods", h->periods},
+                   {"height_m", h->height_m}, {"zero_crossing_height_m", h->crossing_height_m},
+                   {"biesel_height_m", h->biesel_height_m}, {"height_over_biesel", h->ratio}});
+  }
+  return out;
+}
+
+std::string summary_tex(const nlohmann::json& j) {
+  std::ostringstream o;
+  auto num = [&](const char* name, double v, int precision) {
+    o << "\\def\\sf" << name << "{" << std::setprecision(precision) << std::defaultfloat << v << "}\n";
+  };
+  auto text = [&](const char* name, const std::string& v) {
+    std::string esc;
+    for (char c : v) {
+      if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$') esc += '\\';
+      esc += c;
+    }
+    o << "\\def\\sf" << name << "{" << esc << "}\n";
+  };
+  o << "% generated by sphflume run from summary.json; do not edit\n";
+  text("Scene", j["scene"].get<std::string>());
+  text("Status", j["status"].get<std::string>());
+  std::string effects;
+  for (const auto& e : j["effects"]) effects += (effects.empty() ? "" : ", ") + e.get<std::string>();
+  text("Effects", effects);
+  num("ParticlesFluid", j["particles"]["fluid"].get<double>(), 10);
+  num("ParticlesWall", j["particles"]["wall"].get<double>(), 10);
+  num("Spacing", j["spacing_m"].get<double>(), 4);
+  num("SmoothingLength", j["smoothing_length_m"].get<double>(), 4);
+  num("SoundSpeed", j["sound_speed_mps"].get<double>(), 4);
+  num("Steps", j["steps"].get<double>(), 10);
+  num("SettleSteps", j["settle"]["steps"].get<double>(), 10);
+  num("SettleTime", j["settle"]["duration_s"].get<double>(), 4);
+  num("SimulatedTime", j["simulated_time_s"].get<double>(), 4);
+  num("WallTime", j["wall_time_s"].get<double>(), 3);
+  num("ParticleStepsPerSecond", j["particle_steps_per_s"].get<double>() / 1e6, 3);
+  num("Threads", j["threads"].get<double>(), 3);
+  num("MaxDensityDeviation", 100 * j["max_density_deviation"].get<double>(), 3);
+  num("WallPenetrations", j["wall_penetrations"].get<double>(), 10);
+  num("MeanDt", 1e3 * j["time_step"]["mean_s"].get<double>(), 3);
+  num("MaxSpeed", j["max_fluid_speed_mps"].get<double>(), 3);
+  if (j.contains("artificial_viscosity")) {
+    num("Alpha", j["artificial_viscosity"]["alpha"].get<double>(), 3);
+    num("Beta", j["artificial_viscosity"]["beta"].get<double>(), 3);
+  }
+  if (j.contains("lennard_jones_wall")) num("LJStrength", j["lennard_jones_wall"]["strength_m2ps2"].get<double>(), 4);
+  if (j.contains("wavemaker") && j["wavemaker"].contains("biesel_height_m")) {
+    num("Wavelength", j["wavemaker"]["wavelength_m"].get<double>(), 4);
+    num("BieselHeight", j["wavemaker"]["biesel_height_m"].get<double>(), 4);
+    num("Kh", j["wavemaker"]["kh"].get<double>(), 4);
+  }
+  if (j.contains("wave_heights")) {
+    const char* names[] = {"A", "B", "C", "D", "E", "F"};
+    int k = 0;
+    for (const auto& h : j["wave_heights"]) {
+      if (k >= 6) break;
+      if (!h.contains("height_m")) { ++k; continue; }
+      const std::string n = names[k++];
+      num(("GaugeX" + n).c_str(), h["x_m"].get<double>(), 4);
+      num(("GaugeH" + n).c_str(), h["height_m"].get<double>(), 3);
+      num(("GaugeRatio" + n).c_str(), h["height_over_biesel"].get<double>(), 3);
+      num(("GaugeFrom" + n).c_str(), h["window_s"][0].get<double>(), 3);
+      num(("GaugeTo" + n).c_str(), h["window_s"][1].get<double>(), 3);
+      text(("GaugeName" + n).c_str(), h["gauge"].get<std::string>());
+    }
+  }
+  return o.str();
+}
+
+}  // namespace io

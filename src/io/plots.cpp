@@ -1,0 +1,127 @@
+#include "io/plots.hpp"
+
+#include <gnuplot-iostream.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <tuple>
+
+#include "waves/dispersion.hpp"
+#include "waves/wavemaker.hpp"
+
+namespace io {
+namespace {
+
+struct Terminal { const char* ext; const char* set; };
+const Terminal terminals[] = {
+    {"png", "set terminal pngcairo size 1400,900 font 'Sans,11'"},
+    {"pdf", "set terminal pdfcairo size 10in,6.4in font 'Sans,10'"},
+};
+
+}  // namespace
+
+double linear_theory_elevation(const flume::FlumeSpec& spec, double x, double t) {
+  const auto& wm = spec.wavemaker;
+  if (wm.type != flume::WavemakerSpec::Type::Piston || !wm.trajectory_csv.empty() || wm.period_s <= 0) return 0.0;
+  const auto w = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2);
+  const double H = wm.stroke_m * waves::piston_height_over_stroke(w.kh);
+  const double tau = t - x / w.group_celerity_mps;  // time since the wave front passed
+  if (tau <= 0) return 0.0;
+  const double ramp_s = wm.ramp_periods * wm.period_s;
+  const double ramp = (ramp_s > 0 && tau < ramp_s) ? 0.5 * (1.0 - std::cos(std::numbers::pi * tau / ramp_s)) : 1.0;
+  return 0.5 * H * ramp * std::cos(w.k * x - w.omega * t);
+}
+
+void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std::vector<double>& t,
+                 const std::vector<std::vector<double>>& eta) {
+  const bool theory = spec.wavemaker.type == flume::WavemakerSpec::Type::Piston &&
+                      spec.wavemaker.trajectory_csv.empty();
+  for (const Terminal& term : terminals) {
+    Gnuplot gp;
+    gp << term.set << "\n";
+    gp << "set output '" << dir << "/gauges." << term.ext << "'\n";
+    gp << "set multiplot layout " << std::max<std::size_t>(1, eta.size()) << ",1 title '"
+       << spec.name << ": free-surface elevation at the gauges'\n";
+    gp << "set grid\nset key top left\nset ylabel 'eta [m]'\n";
+    for (std::size_t g = 0; g < eta.size(); ++g) {
+      const auto& gs = spec.gauges[g];
+      std::vector<std::pair<double, double>> sph, lin;
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        sph.emplace_back(t[k], eta[g][k]);
+        if (theory) lin.emplace_back(t[k], linear_theory_elevation(spec, gs.x_m, t[k]));
+      }
+      std::ostringstream title;
+      title.precision(4);
+      title << "gauge " << gs.name << " at x = " << gs.x_m << " m";
+      gp << "set title '" << title.str() << "'\n";
+      if (g + 1 == eta.size()) gp << "set xlabel 't [s]'\n";
+      gp << "plot '-' with lines lw 1.5 lc rgb '#1f5fbf' title 'SPH'";
+      if (theory) gp << ", '-' with lines lw 1.2 dt 2 lc rgb '#d04010' title 'linear theory, Biesel height'";
+      gp << "\n";
+      gp.send1d(sph);
+      if (theory) gp.send1d(lin);
+    }
+    gp << "unset multiplot\nset output\n";
+  }
+}
+
+void plot_snapshot(const std::string& dir, const flume::Flume& fl) {
+  const auto& f = fl.solver().fluid();
+  const auto& w = fl.solver().walls();
+  const auto& spec = fl.spec();
+  double x1 = spec.length_m + spec.spacing_m;
+  if (spec.wavemaker.period_s > 0) {
+    const auto lw = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2);
+    x1 = std::min(x1, 2.5 * lw.wavelength_m);
+  }
+  const double x0 = -spec.spacing_m - 0.5 * spec.wavemaker.stroke_m;
+  std::vector<std::tuple<double, double, double>> pts;
+  std::vector<std::tuple<double, double, double, double>> arrows;
+  std::vector<std::pair<double, double>> wall;
+  double vmax = 1e-12;
+  for (std::size_t i = 0; i < f.size(); ++i) vmax = std::max(vmax, std::hypot(f.vx[i], f.vy[i]));
+  const double scale = 2.0 * spec.spacing_m / vmax;  // the fastest particle's arrow is 2 dx long
+  std::size_t in_view = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) in_view += (f.x[i] >= x0 && f.x[i] <= x1);
+  const std::size_t stride = std::max<std::size_t>(1, in_view / 600);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f.x[i] < x0 || f.x[i] > x1) continue;
+    pts.emplace_back(f.x[i], f.y[i], std::hypot(f.vx[i], f.vy[i]));
+    if (f.id[i] % stride == 0) arrows.emplace_back(f.x[i], f.y[i], scale * f.vx[i], scale * f.vy[i]);
+  }
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (w.x[k] >= x0 && w.x[k] <= x1 && w.y[k] <= spec.depth_m * 1.3) wall.emplace_back(w.x[k], w.y[k]);
+  // Three stacked panels at true aspect ratio, so arrows point the way the water moves.
+  const int panels = (x1 - x0) > 6.0 * spec.depth_m ? 3 : 1;
+  const double span = (x1 - x0) / panels;
+  for (const Terminal& term : terminals) {
+    Gnuplot gp;
+    gp << (term.ext == std::string("png") ? "set terminal pngcairo size 1400,1050 font 'Sans,11'"
+                                          : "set terminal pdfcairo size 10in,7.5in font 'Sans,10'") << "\n";
+    gp << "set output '" << dir << "/snapshot." << term.ext << "'\n";
+    std::ostringstream title;
+    title.precision(4);
+    title << spec.name << " at t = " << fl.solver().time() << " s: particles coloured by speed, velocity vectors (longest = "
+          << vmax << " m/s)";
+    gp << "set multiplot layout " << panels << ",1 title '" << title.str() << "'\n";
+    gp << "set ylabel 'y [m]'\nset cblabel '|v| [m/s]'\nset cbrange [0:" << vmax << "]\n";
+    gp << "set palette defined (0 '#30123b', 0.25 '#4686fb', 0.5 '#1be5b5', 0.75 '#f9ba38', 1 '#7a0403')\n";
+    gp << "set yrange [" << -2 * spec.spacing_m << ":" << spec.depth_m * 1.3 << "]\nset size ratio -1\n";
+    for (int k = 0; k < panels; ++k) {
+      const double a0 = x0 + k * span, a1 = a0 + span;
+      if (k + 1 == panels) gp << "set xlabel 'x [m]'\n";
+      gp << "set xrange [" << a0 << ":" << a1 << "]\n";
+      gp << "plot '-' with points pt 7 ps 0.4 lc palette notitle, "
+            "'-' with vectors head size 0.02,20 filled lw 0.7 lc rgb '#202020' notitle, "
+            "'-' with points pt 7 ps 0.35 lc rgb '#808080' " << (k == 0 ? "title 'wall particles'" : "notitle") << "\n";
+      gp.send1d(pts);
+      gp.send1d(arrows);
+      gp.send1d(wall);
+    }
+    gp << "unset multiplot\nset output\n";
+  }
+}
+
+}  // namespace io

@@ -1,0 +1,21 @@
+// Figures drawn with gnuplot through gnuplot-iostream; each is written as PNG (to look at)
+// and PDF (for the report).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "flume/flume.hpp"
+
+namespace io {
+
+// Linear-theory elevation at a gauge (Airy wave of Biesel height for the piston's stroke,
+// eta = H/2 cos(k x - omega t), switched on by the paddle's ramp delayed by x / c_g).
+double linear_theory_elevation(const flume::FlumeSpec& spec, double x_m, double t_s);
+
+// gauges.png/.pdf: elevation at every gauge against time, with the linear-theory wave.
+void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std::vector<double>& t,
+                 const std::vector<std::vector<double>>& eta);
+// snapshot.png/.pdf: particles coloured by speed with velocity vectors, at the current time.
+void plot_snapshot(const std::string& dir, const flume::Flume& flume);
+
+}  // namespace io

@@ -1,0 +1,512 @@
+#include "io/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "waves/dispersion.hpp"
+#include "waves/wavemaker.hpp"
+
+namespace io {
+
+SceneError::SceneError(const std::string& f, long l, const std::string& k, const std::string& m)
+    : std::runtime_error(f + ":" + std::to_string(l) + ": " + (k.empty() ? "" : "key '" + k + "': ") + m),
+      file(f), key(k), line(l) {}
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr std::size_t max_particles = 20'000'000;  // beyond this the run would not fit in memory
+
+long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
+
+// Reads one table with a fixed set of keys. Every key read is marked; finish() rejects the rest.
+class Reader {
+ public:
+  Reader(const toml::table& t, std::string path, const std::string& file, long line)
+      : t_(t), path_(std::move(path)), file_(file), line_(line) {}
+
+  std::string full(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+  [[noreturn]] void fail(const std::string& k, const std::string& msg) const {
+    const toml::node* n = t_.get(k);
+    throw SceneError(file_, n ? line_of(*n) : line_, full(k), msg);
+  }
+  bool has(const std::string& k) { seen_.insert(k); return t_.contains(k); }
+  const toml::node* node(const std::string& k) { seen_.insert(k); return t_.get(k); }
+
+  double number(const std::string& k, std::optional<double> def, double lo = -inf, double hi = inf,
+                bool lo_open = false) {
+    const toml::node* n = node(k);
+    if (!n) {
+      if (!def) throw SceneError(file_, line_, full(k), "is required but missing");
+      return *def;
+    }
+    if (!n->is_number()) fail(k, std::string("must be a number, got ") + type_name(*n));
+    const double v = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
+    if (!std::isfinite(v)) fail(k, "must be finite");
+    if (v < lo || (lo_open && v == lo) || v > hi) {
+      std::ostringstream s;
+      s << "= " << v << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+      fail(k, s.str());
+    }
+    return v;
+  }
+  std::optional<double> optional_number(const std::string& k, double lo = -inf, double hi = inf, bool lo_open = false) {
+    if (!t_.contains(k)) { seen_.insert(k); return std::nullopt; }
+    return number(k, std::nullopt, lo, hi, lo_open);
+  }
+  long integer(const std::string& k, std::optional<long> def, long lo, long hi) {
+    const toml::node* n = node(k);
+    if (!n) {
+      if (!def) throw SceneError(file_, line_, full(k), "is required but missing");
+      return *def;
+    }
+    if (!n->is_integer()) fail(k, std::string("must be an integer, got ") + type_name(*n));
+    const long v = static_cast<long>(n->as_integer()->get());
+    if (v < lo || v > hi) fail(k, "= " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
+  std::string string(const std::string& k, std::optional<std::string> def,
+                     const std::vector<std::string>& allowed = {}) {
+    const toml::node* n = node(k);
+    if (!n) {
+      if (!def) throw SceneError(file_, line_, full(k), "is required but missing");
+      return *def;
+    }
+    if (!n->is_string()) fail(k, std::string("must be a string, got ") + type_name(*n));
+    std::string v = n->as_string()->get();
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+      fail(k, "= \"" + v + "\" is not one of " + list);
+    }
+    return v;
+  }
+  std::vector<flume::Point> points(const std::string& k) {
+    const toml::node* n = node(k);
+    std::vector<flume::Point> out;
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) fail(k, "must be an array of [x, y] pairs in metres");
+    for (const toml::node& e : *a) {
+      const toml::array* p = e.as_array();
+      if (!p || p->size() != 2 || !(*p)[0].is_number() || !(*p)[1].is_number())
+        throw SceneError(file_, line_of(e), full(k), "each point must be [x_m, y_m]");
+      const double x = (*p)[0].value<double>().value(), y = (*p)[1].value<double>().value();
+      if (!std::isfinite(x) || !std::isfinite(y)) throw SceneError(file_, line_of(e), full(k), "points must be finite");
+      out.push_back({x, y});
+    }
+    return out;
+  }
+  std::vector<std::string> strings(const std::string& k) {
+    const toml::node* n = node(k);
+    std::vector<std::string> out;
+    const toml::array* a = n ? n->as_array() : nullptr;
+    if (n && !a) fail(k, "must be an array of strings");
+    if (a)
+      for (const toml::node& e : *a) {
+        if (!e.is_string()) throw SceneError(file_, line_of(e), full(k), "must be an array of strings");
+        out.push_back(e.as_string()->get());
+      }
+    return out;
+  }
+  const toml::table* table(const std::string& k) {
+    const toml::node* n = node(k);
+    if (n && !n->is_table()) fail(k, "must be a table");
+    return n ? n->as_table() : nullptr;
+  }
+  void finish() const {
+    for (auto&& [k, v] : t_)
+      if (!seen_.count(std::string(k.str())))
+        throw SceneError(file_, static_cast<long>(k.source().begin.line ? k.source().begin.line : v.source().begin.line),
+                         full(std::string(k.str())), "unknown key");
+  }
+  long line() const { return line_; }
+  long line_of_key(const std::string& k) const { const toml::node* n = t_.get(k); return n ? line_of(*n) : line_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  static const char* type_name(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a number";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::table: return "a table";
+      default: return "a date or time";
+    }
+  }
+  const toml::table& t_;
+  std::string path_, file_;
+  long line_;
+  std::set<std::string> seen_;
+};
+
+Reader sub(Reader& parent, const std::string& k, const toml::table& t) {
+  return Reader(t, parent.full(k), parent.file(), line_of(t));
+}
+
+void apply_override(toml::table& root, const std::string& ov, const std::string& file) {
+  const auto eq = ov.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError(file, 0, ov, "--set expects section.key=value");
+  const std::string path = ov.substr(0, eq), value = ov.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    // A bare word is taken as a string, so --set wavemaker.type=piston works.
+    try { parsed = toml::parse("v = \"" + value + "\""); } catch (const toml::parse_error& e) {
+      throw SceneError(file, 0, path, "--set value is not a TOML value: " + std::string(e.description()));
+    }
+  }
+  toml::table* t = &root;
+  std::string rest = path;
+  for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
+    const std::string part = rest.substr(0, dot);
+    rest = rest.substr(dot + 1);
+    toml::node* n = t->get(part);
+    if (!n) { t->insert(part, toml::table{}); n = t->get(part); }
+    if (!n->is_table()) throw SceneError(file, 0, path, "--set path does not name a table");
+    t = n->as_table();
+  }
+  t->insert_or_assign(rest, *parsed.get("v"));
+}
+
+double parse_gauge_x(const toml::node& n, const std::string& file, const std::string& key,
+                     const std::optional<waves::LinearWave>& wave, std::string& text) {
+  if (n.is_number()) {
+    const double v = n.value<double>().value();
+    if (!std::isfinite(v)) throw SceneError(file, line_of(n), key, "must be finite");
+    text = std::to_string(v);
+    return v;
+  }
+  if (!n.is_string()) throw SceneError(file, line_of(n), key, "must be metres (a number) or wavelengths (\"1.5L\")");
+  text = n.as_string()->get();
+  if (text.empty() || (text.back() != 'L' && text.back() != 'l'))
+    throw SceneError(file, line_of(n), key, "= \"" + text + "\": a string must be a number of wavelengths like \"1.5L\"");
+  double f = 0;
+  try {
+    std::size_t used = 0;
+    f = std::stod(text.substr(0, text.size() - 1), &used);
+    if (used != text.size() - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw SceneError(file, line_of(n), key, "= \"" + text + "\" is not a number of wavelengths like \"1.5L\"");
+  }
+  if (!wave) throw SceneError(file, line_of(n), key, "wavelengths need a wavemaker with a period_s");
+  return f * wave->wavelength_m;
+}
+
+std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, const std::string& file,
+                                                        long line, const std::string& key) {
+  std::ifstream in(csv);
+  if (!in) throw SceneError(file, line, key, "cannot open trajectory file " + csv);
+  std::vector<std::pair<double, double>> rows;
+  std::string s;
+  long ln = 0;
+  while (std::getline(in, s)) {
+    ++ln;
+    if (s.empty() || s[0] == '#') continue;
+    std::replace(s.begin(), s.end(), ',', ' ');
+    std::istringstream is(s);
+    double t, x;
+    if (!(is >> t >> x)) {
+      if (rows.empty()) continue;  // a header line
+      throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": expected two numbers t, x");
+    }
+    if (!std::isfinite(t) || !std::isfinite(x))
+      throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": non-finite value");
+    if (!rows.empty() && t <= rows.back().first)
+      throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": times must increase");
+    rows.emplace_back(t, x);
+  }
+  if (rows.size() < 2) throw SceneError(file, line, key, csv + " needs at least two rows of t, x");
+  return rows;
+}
+
+const std::vector<std::string> known_effects{"artificial_viscosity", "gravity", "lennard_jones_wall", "energy"};
+const std::map<std::string, std::vector<std::string>> presets{
+    {"thesis", {"artificial_viscosity", "gravity", "lennard_jones_wall"}}};
+
+}  // namespace
+
+flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
+                             const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(file, static_cast<long>(e.source().begin.line), "", "TOML syntax: " + std::string(e.description()));
+  }
+  for (const auto& ov : overrides) apply_override(root, ov, file);
+
+  flume::FlumeSpec s;
+  s.source = file;
+  Reader top(root, "", file, 1);
+  const auto need_table = [&](const std::string& k) -> const toml::table& {
+    const toml::table* t = top.table(k);
+    if (!t) throw SceneError(file, 1, k, "section [" + k + "] is required");
+    return *t;
+  };
+
+  // [scene]
+  Reader scene(need_table("scene"), "scene", file, line_of(*root.get("scene")));
+  s.name = scene.string("name", std::nullopt);
+  s.duration_s = scene.number("duration_s", std::nullopt, 0, 1e6, true);
+  s.preset = scene.string("preset", "thesis", {"thesis"});
+  s.settle_s = scene.number("settle_s", s.settle_s, 0, 1e4);
+  s.settle_timescale_s = scene.number("settle_timescale_s", s.settle_timescale_s, 0, 1e3, true);
+  scene.finish();
+
+  // [fluid]
+  Reader fluid(need_table("fluid"), "fluid", file, line_of(*root.get("fluid")));
+  s.depth_m = fluid.number("depth_m", std::nullopt, 0, 1e3, true);
+  s.density_kgpm3 = fluid.number("density_kgpm3", 1000.0, 0, 1e5, true);
+  s.arrangement = fluid.string("arrangement", "staggered", {"staggered", "square"});
+  fluid.finish();
+
+  // [resolution]
+  Reader res(need_table("resolution"), "resolution", file, line_of(*root.get("resolution")));
+  const bool by_count = res.has("particles_per_depth"), by_spacing = res.has("spacing_m");
+  if (by_count == by_spacing)
+    throw SceneError(file, res.line(), "resolution", "give exactly one of particles_per_depth and spacing_m");
+  if (by_count) s.spacing_m = s.depth_m / static_cast<double>(res.integer("particles_per_depth", std::nullopt, 2, 100000));
+  else s.spacing_m = res.number("spacing_m", std::nullopt, 0, s.depth_m / 2, true);
+  s.smoothing_ratio = res.number("smoothing_ratio", 1.2, 0.5, 3.0);
+  res.finish();
+
+  // [wavemaker] (optional; none means a fixed wall at x = 0)
+  std::optional<waves::LinearWave> wave;
+  long wm_line = 0;
+  if (const toml::table* wt = top.table("wavemaker")) {
+    Reader wm(*wt, "wavemaker", file, line_of(*wt));
+    wm_line = wm.line();
+    const std::string type = wm.string("type", std::nullopt, {"piston", "none"});
+    if (type == "piston") {
+      auto& w = s.wavemaker;
+      w.type = flume::WavemakerSpec::Type::Piston;
+      if (wm.has("trajectory_csv")) {
+        std::string csv = wm.string("trajectory_csv", std::nullopt);
+        namespace fs = std::filesystem;
+        if (fs::path(csv).is_relative()) csv = (fs::path(file).parent_path() / csv).string();
+        for (const char* k : {"stroke_m", "height_m", "ramp_periods"})
+          if (wt->contains(k)) wm.fail(k, "cannot be combined with trajectory_csv");
+        const auto rows = read_trajectory(csv, file, wm.line_of_key("trajectory_csv"), "wavemaker.trajectory_csv");
+        w.trajectory_csv = csv;
+        for (const auto& [t, x] : rows) { w.trajectory_t.push_back(t); w.trajectory_x.push_back(x); }
+        w.period_s = wm.number("period_s", 0.0, 0, 1e4);  // optional: for "L" gauges and reporting
+      } else {
+        w.period_s = wm.number("period_s", std::nullopt, 0, 1e4, true);
+        const bool has_stroke = wm.has("stroke_m"), has_height = wm.has("height_m");
+        if (has_stroke == has_height)
+          throw SceneError(file, wm.line(), "wavemaker", "give exactly one of stroke_m and height_m");
+        w.ramp_periods = wm.number("ramp_periods", 2.0, 0, 1e3);
+        if (w.period_s > 0) wave = waves::dispersion(s.depth_m, w.period_s);
+        if (has_stroke) {
+          w.stroke_m = wm.number("stroke_m", std::nullopt, 0, inf, true);
+        } else {
+          w.height_m = wm.number("height_m", std::nullopt, 0, s.depth_m, true);
+          w.stroke_m = *w.height_m / waves::piston_height_over_stroke(wave->kh);
+        }
+      }
+      if (w.period_s > 0 && !wave) wave = waves::dispersion(s.depth_m, w.period_s);
+    } else {
+      for (auto&& [k, v] : *wt)
+        if (k.str() != "type") wm.fail(std::string(k.str()), "a wavemaker of type \"none\" takes no other keys");
+    }
+    wm.finish();
+  }
+
+  // [tank]
+  Reader tank(need_table("tank"), "tank", file, line_of(*root.get("tank")));
+  s.length_m = tank.number("length_m", std::nullopt, 0, 1e5, true);
+  s.wall_height_m = tank.number("wall_height_m", 1.5 * s.depth_m, 0, 1e4, true);
+  if (s.wall_height_m <= s.depth_m) tank.fail("wall_height_m", "must be above the still-water depth");
+  s.wall_spacing_ratio = tank.number("wall_spacing_ratio", s.wall_spacing_ratio, 0.2, 1.0);
+  s.bed = tank.points("bed_m");
+  for (std::size_t k = 1; k < s.bed.size(); ++k)
+    if (s.bed[k].x <= s.bed[k - 1].x) tank.fail("bed_m", "bed points must have increasing x");
+  for (const auto& p : s.bed)
+    if (p.y >= s.depth_m) tank.fail("bed_m", "the bed must stay below the still-water level");
+  tank.finish();
+  if (s.wavemaker.type == flume::WavemakerSpec::Type::Piston) {
+    double travel = 0.5 * s.wavemaker.stroke_m;
+    for (double x : s.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
+    if (travel > 0.25 * s.length_m)
+      throw SceneError(file, wm_line, "wavemaker.stroke_m", "the paddle travel (" + std::to_string(travel) +
+                       " m) exceeds a quarter of the tank length");
+  }
+  const double cells = (s.length_m / s.spacing_m) * (s.wall_height_m / s.spacing_m);
+  if (cells > static_cast<double>(max_particles))
+    throw SceneError(file, res.line(), "resolution", "about " + std::to_string(static_cast<long>(cells)) +
+                     " particles would not fit in memory (limit " + std::to_string(max_particles) + ")");
+
+  // [[obstacle]]
+  if (const toml::node* on = top.node("obstacle")) {
+    const toml::array* arr = on->as_array();
+    if (!arr || !arr->is_array_of_tables()) throw SceneError(file, line_of(*on), "obstacle", "must be [[obstacle]] tables");
+    int idx = 0;
+    for (const toml::node& e : *arr) {
+      Reader o(*e.as_table(), "obstacle[" + std::to_string(idx) + "]", file, line_of(e));
+      flume::ObstacleSpec ob;
+      ob.name = o.string("name", "obstacle" + std::to_string(idx));
+      if (o.has("polygon_m")) {
+        ob.polygon = o.points("polygon_m");
+        for (const char* k : {"x_m", "width_m", "height_m"})
+          if (e.as_table()->contains(k)) o.fail(k, "cannot be combined with polygon_m");
+        if (ob.polygon.size() < 3) o.fail("polygon_m", "needs at least three points");
+      } else {
+        const double x = o.number("x_m", std::nullopt), w = o.number("width_m", std::nullopt, 0, inf, true);
+        const double hgt = o.number("height_m", std::nullopt, 0, inf, true);
+        // A rectangle standing on the bed: sunk 2 dx into it so no water fits underneath.
+        const double base = std::min(0.0, std::min(
+            s.bed.empty() ? 0.0 : s.bed.front().y, s.bed.empty() ? 0.0 : s.bed.back().y)) - 2 * s.spacing_m;
+        ob.polygon = {{x, base}, {x + w, base}, {x + w, hgt}, {x, hgt}};
+      }
+      for (const auto& p : ob.polygon)
+        if (p.x <= 0 || p.x >= s.length_m || p.y >= s.wall_height_m)
+          throw SceneError(file, o.line(), o.full(o.has("polygon_m") ? "polygon_m" : "x_m"),
+                           "the obstacle must lie inside the tank (0 < x < length_m, below wall_height_m)");
+      double minx = inf, maxx = -inf;
+      for (const auto& p : ob.polygon) { minx = std::min(minx, p.x); maxx = std::max(maxx, p.x); }
+      if (maxx - minx < 2 * s.spacing_m)
+        throw SceneError(file, o.line(), o.full("width_m"), "the obstacle is narrower than two particle spacings");
+      for (const auto& prev : s.obstacles) {
+        double pminx = inf, pmaxx = -inf;
+        for (const auto& p : prev.polygon) { pminx = std::min(pminx, p.x); pmaxx = std::max(pmaxx, p.x); }
+        if (minx < pmaxx + s.spacing_m && pminx < maxx + s.spacing_m)
+          throw SceneError(file, o.line(), o.full("x_m"), "overlaps obstacle \"" + prev.name + "\"");
+      }
+      o.finish();
+      s.obstacles.push_back(ob);
+      ++idx;
+    }
+  }
+
+  // [[gauge]] and [[probe]]
+  auto read_list = [&](const char* key, auto&& fn) {
+    if (const toml::node* n = top.node(key)) {
+      const toml::array* arr = n->as_array();
+      if (!arr || !arr->is_array_of_tables())
+        throw SceneError(file, line_of(*n), key, std::string("must be [[") + key + "] tables");
+      int idx = 0;
+      for (const toml::node& e : *arr) {
+        Reader r(*e.as_table(), std::string(key) + "[" + std::to_string(idx) + "]", file, line_of(e));
+        fn(r, *e.as_table(), idx++);
+        r.finish();
+      }
+    }
+  };
+  std::set<std::string> names;
+  read_list("gauge", [&](Reader& r, const toml::table& t, int idx) {
+    flume::GaugeSpec g;
+    g.name = r.string("name", "g" + std::to_string(idx + 1));
+    if (g.name.empty() || g.name.find_first_of(",\"\n ") != std::string::npos)
+      r.fail("name", "a gauge name must be non-empty without commas, quotes or spaces");
+    if (!names.insert(g.name).second) r.fail("name", "duplicate gauge name \"" + g.name + "\"");
+    const toml::node* xn = r.node("x");
+    if (!xn) throw SceneError(file, r.line(), r.full("x"), "is required: metres, or wavelengths like \"1.5L\"");
+    g.x_m = parse_gauge_x(*xn, file, r.full("x"), wave, g.x_text);
+    if (g.x_m <= 0 || g.x_m >= s.length_m)
+      r.fail("x", "gauge at x = " + std::to_string(g.x_m) + " m lies outside the tank (0, " + std::to_string(s.length_m) + ")");
+    (void)t;
+    s.gauges.push_back(g);
+  });
+  read_list("probe", [&](Reader& r, const toml::table&, int idx) {
+    flume::ProbeSpec p;
+    p.name = r.string("name", "p" + std::to_string(idx + 1));
+    if (p.name.empty() || p.name.find_first_of(",\"\n ") != std::string::npos)
+      r.fail("name", "a probe name must be non-empty without commas, quotes or spaces");
+    p.x_m = r.number("x_m", std::nullopt, 0, s.length_m, true);
+    p.y_m = r.number("y_m", std::nullopt, -inf, s.wall_height_m);
+    s.probes.push_back(p);
+  });
+
+  // [physics]
+  std::vector<std::string> effects = presets.at(s.preset);
+  if (const toml::table* pt = top.table("physics")) {
+    Reader ph(*pt, "physics", file, line_of(*pt));
+    const std::string kernel = ph.string("kernel", "cubic_spline", {"cubic_spline", "gaussian"});
+    s.kernel = kernel == "gaussian" ? sph::KernelType::Gaussian : sph::KernelType::CubicSpline;
+    if (ph.has("effects")) {
+      effects = ph.strings("effects");
+      std::set<std::string> uniq;
+      for (const auto& e : effects) {
+        if (std::find(known_effects.begin(), known_effects.end(), e) == known_effects.end()) {
+          std::string list;
+          for (const auto& k : known_effects) list += (list.empty() ? "" : ", ") + k;
+          ph.fail("effects", "unknown effect \"" + e + "\" (known: " + list + ")");
+        }
+        if (!uniq.insert(e).second) ph.fail("effects", "effect \"" + e + "\" is listed twice");
+      }
+      if (std::find(effects.begin(), effects.end(), "lennard_jones_wall") == effects.end())
+        ph.fail("effects", "a wall model is required (\"lennard_jones_wall\")");
+    }
+    auto listed = [&](const std::string& e) { return std::find(effects.begin(), effects.end(), e) != effects.end(); };
+    auto effect_table = [&](const std::string& e) -> std::optional<Reader> {
+      const toml::table* t = ph.table(e);
+      if (!t) return std::nullopt;
+      if (!listed(e)) ph.fail(e, "parameters given for an effect that is not listed in physics.effects");
+      return sub(ph, e, *t);
+    };
+    if (auto r = effect_table("artificial_viscosity")) {
+      s.av_alpha = r->number("alpha", s.av_alpha, 0, 10);
+      s.av_beta = r->number("beta", s.av_beta, 0, 10);
+      r->finish();
+    }
+    if (auto r = effect_table("gravity")) { s.g_mps2 = r->number("g_mps2", 9.81, 0, 1e3, true); r->finish(); }
+    if (auto r = effect_table("lennard_jones_wall")) {
+      s.lj_strength_m2ps2 = r->optional_number("strength_m2ps2", 0, inf, true);
+      r->finish();
+    }
+    if (effect_table("energy")) ph.fail("energy", "the energy effect takes no parameters");
+    s.mach_factor = ph.number("mach_factor", 10.0, 1.0, 1000.0);
+    s.sound_speed_mps = ph.optional_number("sound_speed_mps", 0, inf, true);
+    s.max_density_deviation = ph.number("max_density_deviation", 0.2, 0, 1, true);
+    if (const toml::table* tt = ph.table("time_step")) {
+      Reader r = sub(ph, "time_step", *tt);
+      auto& ts = s.time_step;
+      ts.courant = r.number("courant", ts.courant, 0, 2, true);
+      ts.viscous = r.number("viscous", ts.viscous, 0, 2, true);
+      ts.force = r.number("force", ts.force, 0, 2, true);
+      ts.max_dt_s = r.number("max_dt_s", ts.max_dt_s, 0, 10, true);
+      r.finish();
+    }
+    ph.finish();
+  }
+  auto listed = [&](const std::string& e) { return std::find(effects.begin(), effects.end(), e) != effects.end(); };
+  s.artificial_viscosity = listed("artificial_viscosity");
+  s.gravity = listed("gravity");
+  s.lennard_jones_wall = listed("lennard_jones_wall");
+  s.energy = listed("energy");
+
+  // [output]
+  if (const toml::table* ot = top.table("output")) {
+    Reader o(*ot, "output", file, line_of(*ot));
+    s.output.gauge_interval_s = o.number("gauge_interval_s", s.output.gauge_interval_s, 0, s.duration_s, true);
+    s.output.energy_interval_s = o.number("energy_interval_s", s.output.energy_interval_s, 0, s.duration_s, true);
+    s.output.frame_interval_s = o.number("frame_interval_s", s.output.frame_interval_s, 0, 1e6);
+    o.finish();
+  }
+  top.finish();
+  return s;
+}
+
+flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path, 0, "", "cannot open the scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw SceneError(path, 0, "", "cannot read the scene file");
+  return parse_scene(ss.str(), path, overrides);
+}
+
+}  // namespace io

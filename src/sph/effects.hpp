@@ -1,0 +1,54 @@
+// The physics a scene can switch on, each a small unit named after its paper.
+// Every effect here is optional: when a scene does not list it, it is not instantiated in
+// the pair loop (see interaction.hpp), not allocated and not written.
+#pragma once
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+// Monaghan & Gingold (1983) artificial viscosity, thesis eq. for Pi_ij:
+//   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij  if v_ij . r_ij < 0, else 0,
+//   mu_ij = h v_ij . r_ij / (r_ij^2 + eta^2), eta^2 = 0.01 h^2,
+// with c_ij and rho_ij the pair means.
+struct ArtificialViscosity {
+  double alpha = 0.01;  // linear (bulk) coefficient [-]
+  double beta = 0.0;    // quadratic (von Neumann-Richtmyer) coefficient [-]
+  static constexpr std::string_view name = "artificial_viscosity";
+  // Returns Pi_ij [m^5/(kg s^2)]; mu is mu_ij [m/s] for the time-step control.
+  static double pi_ij(double alpha, double beta, double mu, double c_ij, double rho_ij) {
+    return (-alpha * c_ij * mu + beta * mu * mu) / rho_ij;
+  }
+};
+
+// Lennard-Jones repulsive boundary force (Monaghan 1994), thesis eq. for the wall force,
+// per unit mass of the fluid particle:
+//   f(r) = D [(r0/r)^p1 - (r0/r)^p2] r_vec / r^2  for r < r0, else 0, p1 = 4, p2 = 2.
+struct LennardJonesWall {
+  double D = 0.0;   // strength [m^2/s^2]; default 5 g depth (set by the flume)
+  double r0 = 0.0;  // cut-off distance [m]; default the initial particle spacing
+  static constexpr int p1 = 4, p2 = 2;
+  static constexpr std::string_view name = "lennard_jones_wall";
+  // Force factor F such that a_i += F * (x_i - x_wall); zero beyond r0.
+  double factor(double r2) const {
+    if (r2 >= r0 * r0 || r2 <= 0.0) return 0.0;
+    const double s2 = r0 * r0 / r2;  // (r0/r)^2
+    return D * (s2 * s2 - s2) / r2;
+  }
+};
+
+// Energy equation (thesis eq. for de/dt), for the specific internal energy:
+//   de_i/dt = 1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) v_ij . grad_i W_ij.
+// With the barotropic Tait EOS it feeds back into nothing; it is integrated and reported.
+struct EnergyEquation {
+  static constexpr std::string_view name = "energy";
+};
+
+// Gravity as a body force per unit mass, -g in y.
+struct Gravity {
+  double g = 9.81;  // [m/s^2]
+  static constexpr std::string_view name = "gravity";
+};
+
+}  // namespace sph

@@ -1,0 +1,59 @@
+// Smoothing kernels in 2-D. Each kernel gives W(r), and grad_over_r(r) = (dW/dr)/r so that
+// grad_i W_ij = grad_over_r(r_ij) * (x_i - x_j). Both are evaluated for r < support().
+#pragma once
+#include <cmath>
+#include <numbers>
+#include <string_view>
+
+namespace sph {
+
+// Cubic B-spline, Monaghan & Lattanzio (1985); thesis eq. for W with sigma = 10/(7 pi h^2),
+// support 2h.
+struct CubicSpline {
+  static constexpr std::string_view name = "cubic_spline";
+  static constexpr double support_ratio = 2.0;
+  double h, inv_h, sigma, grad_factor;
+  explicit CubicSpline(double h_)
+      : h(h_), inv_h(1.0 / h_), sigma(10.0 / (7.0 * std::numbers::pi * h_ * h_)),
+        grad_factor(sigma / (h_ * h_)) {}
+  double support() const { return support_ratio * h; }
+  double W(double r) const {
+    const double q = r * inv_h;
+    if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) { const double t = 2.0 - q; return 0.25 * sigma * t * t * t; }
+    return 0.0;
+  }
+  // dW/dr / r: for q < 1, sigma/h^2 (-3 + 9/4 q); for 1 <= q < 2, -3/4 sigma/h^2 (2-q)^2 / q.
+  double grad_over_r(double r) const {
+    const double q = r * inv_h;
+    if (q < 1.0) return grad_factor * (-3.0 + 2.25 * q);
+    if (q < 2.0) { const double t = 2.0 - q; return -0.75 * grad_factor * t * t / q; }
+    return 0.0;
+  }
+  // The same for 0 < r < support, without branches, so the pair loop vectorises.
+  double grad_over_r_inside(double r) const {
+    const double q = r * inv_h, t = 2.0 - q;
+    const double inner = grad_factor * (-3.0 + 2.25 * q);
+    const double outer = -0.75 * grad_factor * t * t / q;
+    return q < 1.0 ? inner : outer;
+  }
+};
+
+// Gaussian kernel W = exp(-q^2) / (pi h^2), truncated at q = 3 and renormalised over the
+// truncated disc so it integrates to one (Monaghan 1992; the thesis shows it beside the spline).
+struct Gaussian {
+  static constexpr std::string_view name = "gaussian";
+  static constexpr double support_ratio = 3.0;
+  double h, inv_h2, sigma;
+  explicit Gaussian(double h_)
+      : h(h_), inv_h2(1.0 / (h_ * h_)),
+        sigma(1.0 / (std::numbers::pi * h_ * h_ * (1.0 - std::exp(-9.0)))) {}
+  double support() const { return support_ratio * h; }
+  double W(double r) const { return r < support() ? sigma * std::exp(-r * r * inv_h2) : 0.0; }
+  double grad_over_r(double r) const {
+    return r < support() ? -2.0 * sigma * inv_h2 * std::exp(-r * r * inv_h2) : 0.0;
+  }
+  double grad_over_r_inside(double r) const { return -2.0 * sigma * inv_h2 * std::exp(-r * r * inv_h2); }
+};
+
+}  // namespace sph

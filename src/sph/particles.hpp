@@ -1,0 +1,47 @@
+// Particle storage, structure of arrays (one std::vector per field).
+// Fluid particles carry the full WCSPH state; wall particles carry only position,
+// velocity and the rigid body they belong to (walls are moved by prescribed motions).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+struct FluidParticles {
+  // State integrated in time (leap-frog), at the current time level n.
+  std::vector<double> x, y;      // position [m]
+  std::vector<double> vx, vy;    // velocity [m/s]
+  std::vector<double> rho;       // density [kg/m^3]
+  std::vector<double> e;         // specific internal energy [J/kg]; sized only with the energy effect
+  // Rates at time level n, kept as state so a step can be resumed exactly.
+  std::vector<double> ax, ay;    // acceleration [m/s^2]
+  std::vector<double> drho;      // density rate [kg/m^3/s]
+  std::vector<double> de;        // energy rate [J/kg/s]; sized only with the energy effect
+  // Per-step derived fields (recomputed from rho before each force evaluation).
+  std::vector<double> p;         // pressure [Pa]
+  std::vector<double> p_over_rho2;  // p / rho^2 [m^5/(kg s^2)]
+  std::vector<double> c;         // local sound speed [m/s]
+  // Identity that survives the reordering by cell (for output and restarts).
+  std::vector<std::uint32_t> id;
+  double mass = 0.0;             // per particle [kg per metre of flume width]
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n, bool with_energy);
+  // Reorder every field by perm (new index k holds old index perm[k]); scratch is reused.
+  void permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch);
+};
+
+struct WallParticles {
+  std::vector<double> x0, y0;    // position at rest [m]
+  std::vector<double> x, y;      // current position [m]
+  std::vector<double> vx, vy;    // current velocity [m/s]
+  std::vector<std::uint16_t> body;  // index of the rigid wall body it belongs to
+  std::size_t size() const { return x.size(); }
+  void add(double px, double py, std::uint16_t b) {
+    x0.push_back(px); y0.push_back(py); x.push_back(px); y.push_back(py);
+    vx.push_back(0.0); vy.push_back(0.0); body.push_back(b);
+  }
+};
+
+}  // namespace sph

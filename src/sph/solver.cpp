@@ -1,0 +1,322 @@
+#include "sph/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "sph/interaction.hpp"
+#include "sph/kernels.hpp"
+
+namespace sph {
+
+std::string kernel_name(KernelType k) {
+  return std::string(k == KernelType::CubicSpline ? CubicSpline::name : Gaussian::name);
+}
+double kernel_support_ratio(KernelType k) {
+  return k == KernelType::CubicSpline ? CubicSpline::support_ratio : Gaussian::support_ratio;
+}
+
+std::vector<std::string> PhysicsConfig::effect_names() const {
+  std::vector<std::string> n{"continuity", "pressure_gradient", "tait_eos", kernel_name(kernel)};
+  if (artificial_viscosity) n.emplace_back(ArtificialViscosity::name);
+  if (gravity) n.emplace_back(Gravity::name);
+  if (lennard_jones_wall) n.emplace_back(LennardJonesWall::name);
+  if (energy) n.emplace_back(EnergyEquation::name);
+  return n;
+}
+
+void FluidParticles::resize(std::size_t n, bool with_energy) {
+  for (auto* v : {&x, &y, &vx, &vy, &rho, &ax, &ay, &drho, &p, &p_over_rho2, &c}) v->resize(n);
+  e.resize(with_energy ? n : 0);
+  de.resize(with_energy ? n : 0);
+  id.resize(n);
+}
+
+void FluidParticles::permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch) {
+  const std::size_t n = size();
+  scratch.resize(n);
+  for (auto* v : {&x, &y, &vx, &vy, &rho, &ax, &ay, &drho, &e, &de}) {
+    if (v->empty()) continue;
+    for (std::size_t k = 0; k < n; ++k) scratch[k] = (*v)[perm[k]];
+    v->swap(scratch);
+  }
+  std::vector<std::uint32_t> old = id;
+  for (std::size_t k = 0; k < n; ++k) id[k] = old[perm[k]];
+}
+
+static void permute_walls(WallParticles& w, const std::vector<std::uint32_t>& perm) {
+  auto apply = [&](auto& v) {
+    auto old = v;
+    for (std::size_t k = 0; k < perm.size(); ++k) v[k] = old[perm[k]];
+  };
+  apply(w.x0); apply(w.y0); apply(w.x); apply(w.y); apply(w.vx); apply(w.vy); apply(w.body);
+}
+
+Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
+               std::vector<BodyMotion> motions)
+    : config_(std::move(config)), fluid_(std::move(fluid)), walls_(std::move(walls)),
+      motions_(std::move(motions)) {
+  const auto& c = config_;
+  if (!(c.spacing_m > 0) || !(c.smoothing_length_m > 0) || !(c.eos.c0 > 0) || !(c.eos.rho0 > 0))
+    throw std::invalid_argument("Solver: spacing, smoothing length, c0 and rho0 must be positive");
+  if (fluid_.size() == 0) throw std::invalid_argument("Solver: no fluid particles");
+  if (fluid_.size() >= (1ull << 32) || walls_.size() >= (1ull << 32))
+    throw std::invalid_argument("Solver: too many particles");
+  for (const auto& m : motions_) walls_move_ = walls_move_ || static_cast<bool>(m);
+  const Box& d = c.domain;
+  const double support = kernel_support_ratio(c.kernel) * c.smoothing_length_m;
+  fluid_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, support);
+  if (c.lennard_jones_wall && walls_.size() > 0) {
+    wall_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, c.lennard_jones_wall->r0);
+    move_walls(0.0);
+    wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
+    permute_walls(walls_, perm_);
+  }
+  if (c.energy && fluid_.e.size() != fluid_.size()) fluid_.e.assign(fluid_.size(), 0.0);
+  if (c.energy) fluid_.de.assign(fluid_.size(), 0.0);
+  sort_fluid();
+  compute_rates(fluid_.vx, fluid_.vy, fluid_.rho);
+  for (std::size_t i = 0; i < fluid_.size(); ++i)
+    max_dev_seen_ = std::max(max_dev_seen_, std::abs(fluid_.rho[i] / c.eos.rho0 - 1.0));
+}
+
+void Solver::sort_fluid() {
+  fluid_grid_.sort(fluid_.x.data(), fluid_.y.data(), fluid_.size(), perm_);
+  fluid_.permute(perm_, scratch_);
+}
+
+void Solver::move_walls(double t) {
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const std::size_t b = walls_.body[k];
+    if (b >= motions_.size() || !motions_[b]) continue;
+    // Bodies are few; evaluating the motion per particle keeps this loop trivial and exact.
+    const RigidState s = motions_[b](t);
+    walls_.x[k] = walls_.x0[k] + s.dx;
+    walls_.y[k] = walls_.y0[k] + s.dy;
+    walls_.vx[k] = s.vx;
+    walls_.vy[k] = s.vy;
+  }
+}
+
+template <class Kernel>
+static std::uint64_t run_fluid_pass(const Kernel& W, bool with_av, const NeighbourGrid& g,
+                                    std::size_t n, const RateInputs& in, const RateOutputs& out) {
+  return with_av ? fluid_pair_pass<Kernel, true>(W, g, n, in, out)
+                 : fluid_pair_pass<Kernel, false>(W, g, n, in, out);
+}
+
+void Solver::compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
+                           const std::vector<double>& rho) {
+  auto& f = fluid_;
+  const std::size_t n = f.size();
+  const TaitEOS& eos = config_.eos;
+  // Equation of state at the evaluation level.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.p[i] = eos.pressure(rho[i]);
+    f.p_over_rho2[i] = f.p[i] / (rho[i] * rho[i]);
+    f.c[i] = eos.sound_speed(rho[i]);
+  }
+  mu_max_.resize(n);
+  const double h = config_.smoothing_length_m;
+  RateInputs in{f.x.data(), f.y.data(), vx.data(), vy.data(), rho.data(), f.p_over_rho2.data(),
+                f.c.data(), f.mass, h, 0.01 * h * h,
+                config_.artificial_viscosity.value_or(ArtificialViscosity{})};
+  RateOutputs out{f.ax.data(), f.ay.data(), f.drho.data(), mu_max_.data()};
+  const bool av = config_.artificial_viscosity.has_value();
+  if (config_.kernel == KernelType::CubicSpline) {
+    const CubicSpline W(h);
+    pairs_ = run_fluid_pass(W, av, fluid_grid_, n, in, out);
+    if (config_.energy) energy_pass(W, fluid_grid_, n, in, av, f.de.data());
+  } else {
+    const Gaussian W(h);
+    pairs_ = run_fluid_pass(W, av, fluid_grid_, n, in, out);
+    if (config_.energy) energy_pass(W, fluid_grid_, n, in, av, f.de.data());
+  }
+  if (config_.lennard_jones_wall && walls_.size() > 0)
+    lennard_jones_pass(*config_.lennard_jones_wall, wall_grid_, walls_, n, f.x.data(),
+                       f.y.data(), f.ax.data(), f.ay.data());
+  const double g = config_.gravity ? config_.gravity->g : 0.0;
+  double a2max = 0, v2max = 0, cmax = 0;
+#pragma omp parallel for schedule(static) reduction(max : a2max, v2max, cmax)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.ay[i] -= g;
+    a2max = std::max(a2max, f.ax[i] * f.ax[i] + f.ay[i] * f.ay[i]);
+    v2max = std::max(v2max, vx[i] * vx[i] + vy[i] * vy[i]);
+    cmax = std::max(cmax, f.c[i] + mu_max_[i]);
+  }
+  a_max_ = std::sqrt(a2max);
+  v_max_ = std::sqrt(v2max);
+  c_max_ = cmax;
+}
+
+TimeStepInfo Solver::time_step_bound() const {
+  const auto& ts = config_.time_step;
+  const double h = config_.smoothing_length_m;
+  TimeStepInfo info;
+  // Courant: the signal speed includes the artificial-viscosity term max_j |mu_ij|.
+  info.courant = ts.courant * h / (c_max_ + v_max_);
+  // Viscous: the effective kinematic viscosity of the artificial viscosity,
+  // nu = alpha h c0 / 8 in 2-D (Monaghan 2005).
+  const double nu = config_.artificial_viscosity
+                        ? config_.artificial_viscosity->alpha * h * config_.eos.c0 / 8.0
+                        : 0.0;
+  info.viscous = nu > 0 ? ts.viscous * h * h / nu : ts.max_dt_s;
+  info.force = a_max_ > 0 ? ts.force * std::sqrt(h / a_max_) : ts.max_dt_s;
+  info.dt = std::min({info.courant, info.viscous, info.force, ts.max_dt_s});
+  return info;
+}
+
+const Health& Solver::step(double dt_limit) {
+  if (!health_.ok) return health_;
+  last_dt_ = time_step_bound();
+  const double dt = std::min(last_dt_.dt, dt_limit);
+  if (!(dt >= config_.time_step.min_dt_s)) {
+    health_ = {false, "time step", "", steps_, time_, -1, dt};
+    std::ostringstream s;
+    s << "time step collapsed to " << dt << " s (a_max = " << a_max_ << " m/s^2)";
+    health_.detail = s.str();
+    return health_;
+  }
+  last_dt_.dt = dt;
+  auto& f = fluid_;
+  const std::size_t n = f.size();
+  const double half = 0.5 * dt;
+  // Leap-frog (kick-drift-kick form, Monaghan 2005 sec. 6): half kick and full drift.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.vx[i] += half * f.ax[i];
+    f.vy[i] += half * f.ay[i];
+    f.rho[i] += half * f.drho[i];
+    f.x[i] += dt * f.vx[i];
+    f.y[i] += dt * f.vy[i];
+  }
+  if (config_.energy)
+    for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
+  sort_fluid();
+  if (walls_move_ && config_.lennard_jones_wall && walls_.size() > 0) {
+    move_walls(time_ + dt);
+    wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
+    permute_walls(walls_, perm_);
+  } else if (walls_move_) {
+    move_walls(time_ + dt);
+  }
+  // Velocity and density at the new level are predicted with the old rates, then the
+  // rates are evaluated there and the second half kick completes the step.
+  vx_pred_.resize(n); vy_pred_.resize(n); rho_pred_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    vx_pred_[i] = f.vx[i] + half * f.ax[i];
+    vy_pred_[i] = f.vy[i] + half * f.ay[i];
+    rho_pred_[i] = f.rho[i] + half * f.drho[i];
+  }
+  try {
+    compute_rates(vx_pred_, vy_pred_, rho_pred_);
+  } catch (const std::runtime_error& e) {
+    health_ = {false, "neighbours", e.what(), steps_ + 1, time_ + dt, -1, 0};
+    return health_;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.vx[i] += half * f.ax[i];
+    f.vy[i] += half * f.ay[i];
+    f.rho[i] += half * f.drho[i];
+  }
+  if (damping_timescale_s_ > 0) {
+    const double damp = std::exp(-dt / damping_timescale_s_);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) { f.vx[i] *= damp; f.vy[i] *= damp; }
+  }
+  if (config_.energy)
+    for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
+  time_ += dt;
+  ++steps_;
+  check_health(dt);
+  return health_;
+}
+
+const Health& Solver::settle(double duration_s, double timescale_s) {
+  if (!(duration_s > 0)) return health_;
+  const bool moved = walls_move_;
+  walls_move_ = false;  // walls stay at their t = 0 position
+  damping_timescale_s_ = timescale_s;
+  while (health_.ok && time_ < duration_s * (1 - 1e-12)) step(duration_s - time_);
+  damping_timescale_s_ = 0;
+  walls_move_ = moved;
+  settle_steps_ = steps_;
+  if (health_.ok) {
+    time_ = 0;
+    steps_ = 0;
+  }
+  return health_;
+}
+
+void Solver::check_health(double) {
+  const auto& f = fluid_;
+  const std::size_t n = f.size();
+  const double rho0 = config_.eos.rho0, bound = config_.max_density_deviation;
+  const Box& d = config_.domain;
+  double dev = 0;
+  long bad = 0;
+#pragma omp parallel for schedule(static) reduction(max : dev) reduction(+ : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double di = std::abs(f.rho[i] / rho0 - 1.0);
+    const bool finite = std::isfinite(f.x[i]) && std::isfinite(f.y[i]) &&
+                        std::isfinite(f.vx[i]) && std::isfinite(f.vy[i]) && std::isfinite(di);
+    const bool inside = f.x[i] >= d.xmin && f.x[i] <= d.xmax && f.y[i] >= d.ymin && f.y[i] <= d.ymax;
+    if (!finite || !inside || di > bound) ++bad;
+    else dev = std::max(dev, di);
+  }
+  max_dev_seen_ = std::max(max_dev_seen_, dev);
+  if (bad == 0) return;
+  // Name the failing particle with the smallest id, so the report is the same on any thread count.
+  std::size_t worst = n;
+  std::string what;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double di = std::abs(f.rho[i] / rho0 - 1.0);
+    std::string q;
+    if (!(std::isfinite(f.x[i]) && std::isfinite(f.y[i]) && std::isfinite(f.vx[i]) &&
+          std::isfinite(f.vy[i]) && std::isfinite(di)))
+      q = "non-finite state";
+    else if (!(f.x[i] >= d.xmin && f.x[i] <= d.xmax && f.y[i] >= d.ymin && f.y[i] <= d.ymax))
+      q = "left the tank";
+    else if (di > bound)
+      q = "density";
+    if (!q.empty() && (worst == n || f.id[i] < f.id[worst])) { worst = i; what = q; }
+  }
+  health_.ok = false;
+  health_.quantity = what;
+  health_.step = steps_;
+  health_.time_s = time_;
+  health_.particle = f.id[worst];
+  std::ostringstream s;
+  s << "particle " << f.id[worst] << " at (" << f.x[worst] << ", " << f.y[worst] << ") m";
+  if (what == "density") {
+    health_.value = f.rho[worst] / rho0 - 1.0;
+    s << " has density deviation " << health_.value << " beyond the bound " << bound;
+  } else if (what == "left the tank") {
+    health_.value = 0;
+    s << " left the domain [" << d.xmin << ", " << d.xmax << "] x [" << d.ymin << ", " << d.ymax << "] m";
+  } else {
+    s << " has a non-finite position, velocity or density";
+  }
+  s << "; " << bad << " particle(s) failed at step " << steps_ << ", t = " << time_ << " s";
+  health_.detail = s.str();
+}
+
+std::size_t Solver::bytes_allocated() const {
+  const auto& f = fluid_;
+  std::size_t b = 0;
+  for (const auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.rho, &f.e, &f.ax, &f.ay, &f.drho, &f.de,
+                        &f.p, &f.p_over_rho2, &f.c, &vx_pred_, &vy_pred_, &rho_pred_, &mu_max_,
+                        &scratch_})
+    b += v->capacity() * sizeof(double);
+  b += f.id.capacity() * 4 + perm_.capacity() * 4;
+  const auto& w = walls_;
+  for (const auto* v : {&w.x0, &w.y0, &w.x, &w.y, &w.vx, &w.vy}) b += v->capacity() * sizeof(double);
+  b += w.body.capacity() * 2;
+  return b;
+}
+
+}  // namespace sph

@@ -1,0 +1,127 @@
+// The WCSPH solver: one time-stepping loop for every scene. It owns the particles, asks
+// the effects the scene listed for their contributions, integrates with leap-frog and
+// checks the run's health every step. It knows nothing of waves, scenes or files.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sph/effects.hpp"
+#include "sph/eos.hpp"
+#include "sph/neighbour_grid.hpp"
+#include "sph/particles.hpp"
+
+namespace sph {
+
+enum class KernelType { CubicSpline, Gaussian };
+std::string kernel_name(KernelType k);
+double kernel_support_ratio(KernelType k);
+
+// Time-step bounds (thesis, after Shao & Lo 2004, plus the force condition of
+// Monaghan 1992): dt = min(courant h/(c_max + v_max), viscous h^2/nu, force sqrt(h/a_max)).
+struct TimeStepControl {
+  double courant = 0.25;   // Courant number [-]
+  double viscous = 0.125;  // viscous diffusion number [-]
+  double force = 0.25;     // force-condition coefficient [-]
+  double max_dt_s = 1e-2;  // upper bound [s]
+  double min_dt_s = 1e-9;  // a step below this is a collapse: the run stops as unstable [s]
+};
+
+struct Box { double xmin, ymin, xmax, ymax; };
+
+struct PhysicsConfig {
+  KernelType kernel = KernelType::CubicSpline;
+  double spacing_m = 0.0;           // initial particle spacing dx
+  double smoothing_length_m = 0.0;  // h
+  TaitEOS eos;
+  std::optional<Gravity> gravity;
+  std::optional<ArtificialViscosity> artificial_viscosity;
+  std::optional<LennardJonesWall> lennard_jones_wall;
+  bool energy = false;              // integrate the energy equation
+  TimeStepControl time_step;
+  double max_density_deviation = 0.2;  // |rho/rho0 - 1| beyond this stops the run
+  Box domain{};                     // a fluid particle outside it has left the tank
+
+  // Names of what runs: the scheme itself, the kernel, then each optional effect.
+  std::vector<std::string> effect_names() const;
+};
+
+// Prescribed rigid motion of a wall body: displacement from rest and velocity at time t.
+struct RigidState { double dx = 0, dy = 0, vx = 0, vy = 0; };
+using BodyMotion = std::function<RigidState(double t)>;
+
+struct TimeStepInfo {
+  double dt = 0, courant = 0, viscous = 0, force = 0;  // the bound each condition gives [s]
+};
+
+struct Health {
+  bool ok = true;
+  std::string quantity;   // what failed: "non-finite state", "density", "left the tank", "time step"
+  std::string detail;     // a sentence for the user
+  long step = 0;
+  double time_s = 0;
+  std::int64_t particle = -1;  // particle id, or -1
+  double value = 0;
+};
+
+class Solver {
+ public:
+  // motions[b] moves wall body b; an empty function (or a missing entry) keeps it fixed.
+  Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
+         std::vector<BodyMotion> motions);
+
+  // Advances one leap-frog step of length min(time-step bound, dt_limit). Returns health.
+  const Health& step(double dt_limit = 1e300);
+
+  // Settling before the run proper: steps for `duration_s` with the walls at rest and the
+  // fluid velocities relaxed by exp(-dt / timescale_s) each step, so the lattice finds the
+  // discrete equilibrium that the kernel deficiency at walls and surface implies. The
+  // clock and step count are then reset to zero; rates and state stay as they are.
+  const Health& settle(double duration_s, double timescale_s);
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  long settle_steps() const { return settle_steps_; }
+  const FluidParticles& fluid() const { return fluid_; }
+  const WallParticles& walls() const { return walls_; }
+  const PhysicsConfig& config() const { return config_; }
+  const Health& health() const { return health_; }
+  const TimeStepInfo& last_time_step() const { return last_dt_; }
+  TimeStepInfo time_step_bound() const;  // from the rates at the current level
+  // Largest |rho/rho0 - 1| seen at the end of any step so far (and at t = 0).
+  double max_density_deviation_seen() const { return max_dev_seen_; }
+  // Fluid-fluid pairs inside the kernel support in the last force evaluation.
+  std::uint64_t last_pair_count() const { return pairs_; }
+  std::size_t bytes_allocated() const;
+
+ private:
+  void sort_fluid();
+  void move_walls(double t);
+  void compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
+                     const std::vector<double>& rho);
+  void check_health(double dt);
+  double damping_timescale_s_ = 0;  // > 0 only while settling
+
+  PhysicsConfig config_;
+  FluidParticles fluid_;
+  WallParticles walls_;
+  std::vector<BodyMotion> motions_;
+  bool walls_move_ = false;
+  NeighbourGrid fluid_grid_, wall_grid_;
+  // Scratch (not state): predicted velocity and density, per-particle max |mu_ij|.
+  std::vector<double> vx_pred_, vy_pred_, rho_pred_, mu_max_;
+  std::vector<std::uint32_t> perm_;
+  std::vector<double> scratch_;
+  double time_ = 0;
+  long steps_ = 0;
+  long settle_steps_ = 0;
+  double a_max_ = 0, v_max_ = 0, c_max_ = 0;  // from the last rate evaluation
+  double max_dev_seen_ = 0;
+  std::uint64_t pairs_ = 0;
+  TimeStepInfo last_dt_;
+  Health health_;
+};
+
+}  // namespace sph

@@ -1,0 +1,23 @@
+// Linear water-wave dispersion, omega^2 = g k tanh(k d) (Airy theory). No SPH in here.
+#pragma once
+
+namespace waves {
+
+constexpr double standard_gravity = 9.81;  // [m/s^2], the value used throughout sphflume
+
+struct LinearWave {
+  double period_s, depth_m, omega;   // [s], [m], [rad/s]
+  double k;                          // wavenumber [rad/m]
+  double kh;                         // k d [-]
+  double wavelength_m;               // 2 pi / k
+  double celerity_mps;               // omega / k
+  double group_celerity_mps;         // c/2 (1 + 2kd / sinh 2kd)
+  double omega2h_over_g;             // omega^2 d / g [-]
+};
+
+// Wavenumber from the dispersion relation by a bracketed GSL root solve (Brent), polished
+// with Newton steps to machine precision. Valid for omega^2 d / g in [1e-6, 1e4].
+double wavenumber(double omega, double depth_m, double g = standard_gravity);
+LinearWave dispersion(double depth_m, double period_s, double g = standard_gravity);
+
+}  // namespace waves

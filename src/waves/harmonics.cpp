@@ -1,0 +1,70 @@
+#include "waves/harmonics.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace waves {
+
+Harmonics harmonic_analysis(const std::vector<double>& t, const std::vector<double>& eta, double T,
+                            double t_from, double t_to, int nh) {
+  if (t.size() != eta.size() || !(T > 0) || nh < 1) throw std::invalid_argument("harmonic_analysis: bad arguments");
+  const double periods = std::floor((t_to - t_from) / T + 1e-9);
+  if (periods < 1) throw std::invalid_argument("harmonic_analysis: the window holds less than one period");
+  const double end = t_from + periods * T;
+  std::vector<std::size_t> idx;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_from - 1e-12 && t[k] < end - 1e-12) idx.push_back(k);
+  if (idx.size() < static_cast<std::size_t>(2 * nh + 2)) throw std::invalid_argument("harmonic_analysis: too few samples");
+  const double w = 2.0 * std::numbers::pi / T;
+  Eigen::MatrixXd A(idx.size(), 2 * nh + 1);
+  Eigen::VectorXd b(idx.size());
+  for (std::size_t r = 0; r < idx.size(); ++r) {
+    const double tt = t[idx[r]];
+    A(r, 0) = 1.0;
+    for (int n = 1; n <= nh; ++n) {
+      A(r, 2 * n - 1) = std::cos(n * w * tt);
+      A(r, 2 * n) = std::sin(n * w * tt);
+    }
+    b(r) = eta[idx[r]];
+  }
+  const Eigen::VectorXd x = A.colPivHouseholderQr().solve(b);
+  Harmonics h{x(0), {}, {}, t_from, end, idx.size()};
+  for (int n = 1; n <= nh; ++n) {
+    h.amplitude.push_back(std::hypot(x(2 * n - 1), x(2 * n)));
+    h.phase.push_back(std::atan2(x(2 * n), x(2 * n - 1)));
+  }
+  return h;
+}
+
+CrossingHeights zero_up_crossing_heights(const std::vector<double>& t, const std::vector<double>& eta,
+                                         double t_from, double t_to) {
+  std::vector<double> tt, ee;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_from && t[k] <= t_to) { tt.push_back(t[k]); ee.push_back(eta[k]); }
+  CrossingHeights c;
+  if (ee.size() < 3) return c;
+  double mean = 0;
+  for (double e : ee) mean += e;
+  mean /= ee.size();
+  long last_up = -1;
+  double hi = -1e300, lo = 1e300;
+  for (std::size_t k = 1; k < ee.size(); ++k) {
+    if (last_up >= 0) { hi = std::max(hi, ee[k] - mean); lo = std::min(lo, ee[k] - mean); }
+    if (ee[k - 1] - mean < 0 && ee[k] - mean >= 0) {
+      if (last_up >= 0) c.heights.push_back(hi - lo);
+      last_up = static_cast<long>(k);
+      hi = -1e300;
+      lo = 1e300;
+    }
+  }
+  if (c.heights.empty()) return c;
+  for (double x : c.heights) c.mean += x;
+  c.mean /= c.heights.size();
+  for (double x : c.heights) c.stdev += (x - c.mean) * (x - c.mean);
+  c.stdev = c.heights.size() > 1 ? std::sqrt(c.stdev / (c.heights.size() - 1)) : 0.0;
+  return c;
+}
+
+}  // namespace waves

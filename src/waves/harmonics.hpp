@@ -1,0 +1,29 @@
+// Analysis of gauge records: harmonic amplitudes over a whole number of periods, and
+// zero-up-crossing wave heights. No SPH in here.
+#pragma once
+#include <vector>
+
+namespace waves {
+
+struct Harmonics {
+  double mean;                    // mean level over the window [m]
+  std::vector<double> amplitude;  // amplitude of harmonic n = 1, 2, ... [m]
+  std::vector<double> phase;      // phase of harmonic n [rad]: eta ~ a_n cos(n omega t - phase_n)
+  double t_from, t_to;            // the window actually used (whole periods)
+  std::size_t samples;
+};
+
+// Least-squares fit of mean + sum_n a_n cos(n omega t - phi_n) over [t_from, t_to], the
+// window cut down to a whole number of periods (Eigen, QR). Throws if it holds none.
+Harmonics harmonic_analysis(const std::vector<double>& t, const std::vector<double>& eta,
+                            double period_s, double t_from, double t_to, int harmonics = 3);
+
+struct CrossingHeights {
+  std::vector<double> heights;  // one per complete zero-up-crossing wave [m]
+  double mean = 0, stdev = 0;
+};
+// Zero-up-crossing wave heights about the window's mean level.
+CrossingHeights zero_up_crossing_heights(const std::vector<double>& t, const std::vector<double>& eta,
+                                         double t_from, double t_to);
+
+}  // namespace waves

@@ -1,0 +1,54 @@
+// Gauges on still water read zero within dx/10; a raised water column reads its rise;
+// velocity probes read zero in still water.
+#define BOOST_TEST_MODULE gauges
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <string>
+
+#include "flume/flume.hpp"
+#include "flume/gauges.hpp"
+#include "io/scene.hpp"
+
+namespace {
+std::string still_scene(int rows, const std::string& arrangement, double ratio) {
+  return "[scene]\nname = \"still\"\nduration_s = 1.0\nsettle_s = 0\n"
+         "[fluid]\ndepth_m = 0.5\narrangement = \"" + arrangement + "\"\n"
+         "[resolution]\nparticles_per_depth = " + std::to_string(rows) + "\nsmoothing_ratio = " + std::to_string(ratio) + "\n"
+         "[tank]\nlength_m = 2.0\n"
+         "[[gauge]]\nname = \"a\"\nx = 0.5\n[[gauge]]\nname = \"b\"\nx = 1.013\n[[gauge]]\nname = \"c\"\nx = 1.77\n"
+         "[[probe]]\nname = \"p\"\nx_m = 1.0\ny_m = 0.2\n";
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(still_water_reads_zero_within_a_tenth_of_dx) {
+  for (int rows : {8, 10, 20})
+    for (const char* arr : {"staggered", "square"})
+      for (double ratio : {1.0, 1.2, 1.5}) {
+        const auto spec = io::parse_scene(still_scene(rows, arr, ratio), "gauges.toml");
+        const flume::Flume fl(spec);
+        for (double eta : fl.gauge_elevations()) {
+          BOOST_TEST_MESSAGE(rows << " rows, " << arr << ", h/dx " << ratio << ": eta / dx = " << eta / spec.spacing_m);
+          BOOST_TEST(std::abs(eta) < spec.spacing_m / 10,
+                     rows << " rows, " << arr << ", h/dx " << ratio << ": eta = " << eta << " m, dx = " << spec.spacing_m);
+        }
+        const auto v = fl.probe_velocities();
+        BOOST_TEST(v[0] == 0.0);
+        BOOST_TEST(v[1] == 0.0);
+      }
+}
+
+BOOST_AUTO_TEST_CASE(a_raised_surface_is_read_as_raised) {
+  const auto spec = io::parse_scene(still_scene(10, "staggered", 1.2), "gauges.toml");
+  const flume::Flume fl(spec);
+  sph::FluidParticles f = fl.solver().fluid();
+  const double rise = 0.37 * spec.spacing_m;
+  for (std::size_t i = 0; i < f.size(); ++i) f.y[i] += rise;
+  const auto s = flume::free_surface_elevation(f, spec.kernel, fl.smoothing_length(), spec.spacing_m, 1.0,
+                                               0.0, spec.depth_m);
+  BOOST_TEST(s.wet);
+  BOOST_TEST(std::abs(s.elevation_m - rise) < spec.spacing_m / 10, "read " << s.elevation_m << " for " << rise);
+  // A dry line reads the bed and says so.
+  const auto dry = flume::free_surface_elevation(f, spec.kernel, fl.smoothing_length(), spec.spacing_m, 5.0, 0.0,
+                                                 spec.depth_m);
+  BOOST_TEST(!dry.wet);
+}

@@ -1,0 +1,120 @@
+// Malformed scenes fail with the file, the line and the key, and `sphflume run` then
+// exits with code 2 and writes nothing.
+#define BOOST_TEST_MODULE scene_errors
+#include <boost/test/unit_test.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "io/scene.hpp"
+
+namespace {
+const std::string good =
+    "[scene]\n"                          // 1
+    "name = \"t\"\n"                     // 2
+    "duration_s = 1.0\n"                 // 3
+    "[fluid]\n"                          // 4
+    "depth_m = 0.5\n"                    // 5
+    "[resolution]\n"                     // 6
+    "particles_per_depth = 8\n"          // 7
+    "[tank]\n"                           // 8
+    "length_m = 3.0\n"                   // 9
+    "[wavemaker]\n"                      // 10
+    "type = \"piston\"\n"                // 11
+    "period_s = 1.5\n"                   // 12
+    "stroke_m = 0.05\n"                  // 13
+    "[[gauge]]\n"                        // 14
+    "name = \"g\"\n"                     // 15
+    "x = \"0.5L\"\n"                     // 16
+    "[physics]\n"                        // 17
+    "effects = [\"artificial_viscosity\", \"gravity\", \"lennard_jones_wall\"]\n"  // 18
+    "[physics.artificial_viscosity]\n"   // 19
+    "alpha = 0.05\n";                    // 20
+
+std::string replace_line(const std::string& text, int line, const std::string& with) {
+  std::istringstream in(text);
+  std::string out, l;
+  for (int n = 1; std::getline(in, l); ++n) out += (n == line ? with : l) + "\n";
+  return out;
+}
+
+struct Case { const char* what; int line; const char* replacement; int expect_line; const char* key; };
+
+const Case cases[] = {
+    {"unknown key", 3, "duration_s = 1.0\ndurashun = 2", 4, "scene.durashun"},
+    {"wrong type", 5, "depth_m = \"deep\"", 5, "fluid.depth_m"},
+    {"negative size", 9, "length_m = -3.0", 9, "tank.length_m"},
+    {"zero duration", 3, "duration_s = 0", 3, "scene.duration_s"},
+    {"NaN", 5, "depth_m = nan", 5, "fluid.depth_m"},
+    {"infinite", 13, "stroke_m = inf", 13, "wavemaker.stroke_m"},
+    {"not an integer", 7, "particles_per_depth = 8.5", 7, "resolution.particles_per_depth"},
+    {"unknown choice", 11, "type = \"flap\"", 11, "wavemaker.type"},
+    {"gauge outside the tank", 16, "x = 3.5", 16, "gauge[0].x"},
+    {"bad wavelength text", 16, "x = \"1.5 wavelengths\"", 16, "gauge[0].x"},
+    {"unknown effect", 18, "effects = [\"artificial_viscosity\", \"gravity\", \"lennard_jones_wall\", \"magic\"]", 18, "physics.effects"},
+    {"parameters of an unlisted effect", 18, "effects = [\"gravity\", \"lennard_jones_wall\"]", 19, "physics.artificial_viscosity"},
+    {"stroke larger than the tank", 13, "stroke_m = 2.0", 10, "wavemaker.stroke_m"},
+    {"missing trajectory file", 13, "trajectory_csv = \"does-not-exist.csv\"", 13, "wavemaker.trajectory_csv"},
+    {"TOML syntax", 12, "period_s = = 1.5", 12, ""},
+    {"unknown section", 20, "alpha = 0.05\n[absorbr]\ntype = \"none\"", 21, "absorbr"},
+    {"huge particle count", 7, "particles_per_depth = 60000", 6, "resolution"},
+};
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_good_scene_parses) {
+  const auto s = io::parse_scene(good, "good.toml");
+  BOOST_TEST(s.gauges.size() == 1u);
+  BOOST_TEST(s.spacing_m == 0.5 / 8);
+  BOOST_TEST(s.av_alpha == 0.05);
+}
+
+BOOST_AUTO_TEST_CASE(each_malformed_scene_names_file_line_and_key) {
+  for (const Case& c : cases) {
+    const std::string text = replace_line(good, c.line, c.replacement);
+    try {
+      io::parse_scene(text, "bad.toml");
+      BOOST_ERROR(c.what << ": accepted");
+    } catch (const io::SceneError& e) {
+      const std::string msg = e.what();
+      BOOST_TEST(e.file == "bad.toml", c.what);
+      BOOST_TEST(e.line == c.expect_line, c.what << ": line " << e.line << " in " << msg);
+      BOOST_TEST(msg.find("bad.toml:" + std::to_string(c.expect_line) + ":") == 0u, c.what << ": " << msg);
+      BOOST_TEST(msg.find(c.key) != std::string::npos, c.what << ": key " << c.key << " not in " << msg);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(set_overrides_are_checked_too) {
+  BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.depth_m=-1"}), io::SceneError);
+  BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.colour=1"}), io::SceneError);
+  BOOST_TEST(io::parse_scene(good, "x.toml", {"fluid.depth_m=0.6"}).depth_m == 0.6);
+}
+
+BOOST_AUTO_TEST_CASE(the_cli_writes_nothing_for_a_bad_scene) {
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sphflume_bad_scene_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "out");
+  {
+    std::ofstream(dir / "out" / "summary.json") << "{\"previous\": true}\n";  // an earlier result
+    std::ofstream(dir / "bad.toml") << replace_line(good, 3, "duration_s = 1.0\ndurashun = 2");
+  }
+  const std::string cmd = std::string(bin) + " run " + (dir / "bad.toml").string() + " --out " +
+                          (dir / "out").string() + " > " + (dir / "log.txt").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  BOOST_TEST(WIFEXITED(rc));
+  BOOST_TEST(WEXITSTATUS(rc) == 2);
+  std::ifstream log(dir / "log.txt");
+  const std::string msg((std::istreambuf_iterator<char>(log)), {});
+  BOOST_TEST(msg.find("bad.toml:4:") != std::string::npos, msg);
+  BOOST_TEST(msg.find("scene.durashun") != std::string::npos, msg);
+  std::ifstream prev(dir / "out" / "summary.json");
+  const std::string kept((std::istreambuf_iterator<char>(prev)), {});
+  BOOST_TEST(kept == "{\"previous\": true}\n");  // the earlier result is untouched
+  BOOST_TEST(!fs::exists(dir / "out" / "gauges.csv"));
+  fs::remove_all(dir);
+}
