@@ -33,10 +33,13 @@ add_library(sphflume_core STATIC
   src/waves/dispersion.cpp
   src/waves/wavemaker.cpp
   src/waves/harmonics.cpp
+  src/waves/obstacle.cpp
+  src/waves/reflection.cpp
   src/io/scene.cpp
   src/io/outputs.cpp
   src/io/vtu_writer.cpp
   src/io/plots.cpp
+  src/io/csv.cpp
 )
 target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl
@@ -49,6 +52,7 @@ add_executable(sphflume
   src/cli/run_command.cpp
   src/cli/theory_command.cpp
   src/cli/bench_command.cpp
+  src/cli/reflect_command.cpp
 )
 target_link_libraries(sphflume PRIVATE sphflume_core CLI11::CLI11)
 

@@ -16,5 +16,6 @@ using Action = std::function<int()>;
 Action add_run_command(CLI::App& app);
 Action add_theory_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
+Action add_reflect_command(CLI::App& app);
 
 }  // namespace cli

@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
       "Subcommands:\n"
       "  run SCENE.toml --out DIR   run a scene; writes summary.json, gauges.csv, energy.csv,\n"
       "                             frames/ (VTU + frames.pvd for ParaView), gauges.png, snapshot.png\n"
-      "  theory dispersion|biesel   linear wave theory, JSON on stdout\n"
+      "  theory dispersion|biesel|obstacle   linear wave theory, JSON on stdout\n"
+      "  reflect GAUGES.csv ...     incident/reflected separation (Goda & Suzuki, Mansard & Funke)\n"
       "  bench                      throughput of the solver and the cost of each effect\n\n"
       "Exit codes: 0 ok, 1 unexpected error, 2 bad scene or arguments (nothing written),\n"
       "3 the run went unstable (summary.json has status \"unstable\" and the diagnostic).",
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   };
   add(cli::add_run_command);
   add(cli::add_theory_command);
+  add(cli::add_reflect_command);
   add(cli::add_bench_command);
   try {
     app.parse(argc, argv);

@@ -51,6 +51,46 @@ double wavenumber(double omega, double depth_m, double g) {
   return k;
 }
 
+std::vector<double> evanescent_wavenumbers(double omega, double depth_m, int count, double g) {
+  if (!(omega > 0) || !(depth_m > 0) || count < 0) throw std::invalid_argument("evanescent roots: bad arguments");
+  std::vector<double> out;
+  const double w2 = omega * omega;
+  // f(kappa) = g kappa tan(kappa d) + omega^2 runs from +inf... : on ((n-1/2) pi/d, n pi/d), tan < 0
+  // goes from -inf to 0, so f goes from -inf to omega^2 > 0: exactly one root.
+  struct P { double w2, d, g; } p{w2, depth_m, g};
+  gsl_function F{[](double k, void* v) {
+                   const auto* q = static_cast<P*>(v);
+                   return q->g * k * std::tan(k * q->d) / q->w2 + 1.0;
+                 },
+                 &p};
+  std::unique_ptr<gsl_root_fsolver, void (*)(gsl_root_fsolver*)> s(gsl_root_fsolver_alloc(gsl_root_fsolver_brent),
+                                                                   gsl_root_fsolver_free);
+  gsl_set_error_handler_off();
+  for (int n = 1; n <= count; ++n) {
+    const double pi = std::numbers::pi;
+    const double eps = 1e-12;
+    double lo = ((n - 0.5) * pi + eps) / depth_m, hi = (n * pi - eps) / depth_m;
+    gsl_root_fsolver_set(s.get(), &F, lo, hi);
+    double k = 0.5 * (lo + hi);
+    for (int it = 0; it < 200; ++it) {
+      gsl_root_fsolver_iterate(s.get());
+      k = gsl_root_fsolver_root(s.get());
+      if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s.get()), gsl_root_fsolver_x_upper(s.get()), 0.0, 1e-15) ==
+          GSL_SUCCESS)
+        break;
+    }
+    for (int it = 0; it < 2; ++it) {  // Newton on g k sin(kd) + omega^2 cos(kd), smooth at the root
+      const double sn = std::sin(k * depth_m), cs = std::cos(k * depth_m);
+      const double f = g * k * sn + w2 * cs;
+      const double df = g * sn + g * k * depth_m * cs - w2 * depth_m * sn;
+      const double step = f / df;
+      if (std::abs(step) < 0.25 * (hi - lo)) k -= step;
+    }
+    out.push_back(k);
+  }
+  return out;
+}
+
 LinearWave dispersion(double depth_m, double period_s, double g) {
   if (!(period_s > 0) || !std::isfinite(period_s))
     throw std::invalid_argument("dispersion: period must be positive and finite");

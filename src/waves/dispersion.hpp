@@ -1,5 +1,6 @@
 // Linear water-wave dispersion, omega^2 = g k tanh(k d) (Airy theory). No SPH in here.
 #pragma once
+#include <vector>
 
 namespace waves {
 
@@ -19,5 +20,10 @@ struct LinearWave {
 // with Newton steps to machine precision. Valid for omega^2 d / g in [1e-6, 1e4].
 double wavenumber(double omega, double depth_m, double g = standard_gravity);
 LinearWave dispersion(double depth_m, double period_s, double g = standard_gravity);
+
+// Evanescent roots: kappa_n with omega^2 = -g kappa tan(kappa d), n = 1..count, each in
+// ((n - 1/2) pi / d, n pi / d); the modes cos(kappa_n (z + d)) e^(-kappa_n x) of a wavemaker's or
+// an obstacle's near field. Bracketed GSL Brent solves, polished by Newton.
+std::vector<double> evanescent_wavenumbers(double omega, double depth_m, int count, double g = standard_gravity);
 
 }  // namespace waves

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "waves/dispersion.hpp"
+
 namespace waves {
 
 double piston_height_over_stroke(double kh) {
@@ -11,5 +13,50 @@ double piston_height_over_stroke(double kh) {
   if (two > 700) return 2.0;  // deep-water limit
   return 2.0 * (std::cosh(two) - 1.0) / (std::sinh(two) + two);
 }
+
+double flap_height_over_stroke(double kh) {
+  if (!(kh > 0) || !std::isfinite(kh)) throw std::invalid_argument("biesel: kh must be positive");
+  if (kh > 350) return 2.0 * (kh - 1.0) / kh;  // deep-water limit, sinh terms cancel
+  return 4.0 * std::sinh(kh) / kh * (kh * std::sinh(kh) - std::cosh(kh) + 1.0) / (std::sinh(2 * kh) + 2 * kh);
+}
+
+std::vector<EvanescentMode> piston_evanescent_modes(double h, double T, int count, double g) {
+  const double omega = 2.0 * 3.141592653589793 / T;
+  std::vector<EvanescentMode> out;
+  for (double kap : evanescent_wavenumbers(omega, h, count, g)) {
+    const double s = std::sin(kap * h);
+    out.push_back({kap, 2.0 * s * s / (2.0 * kap * h + std::sin(2.0 * kap * h))});
+  }
+  return out;
+}
+
+double piston_near_field_extent(double h, double T, double fraction, double g) {
+  const auto w = dispersion(h, T, g);
+  const double half_H_over_S = 0.5 * piston_height_over_stroke(w.kh);
+  const auto modes = piston_evanescent_modes(h, T, 200, g);
+  auto near = [&](double x) {
+    double s = 0;
+    for (const auto& m : modes) s += m.amplitude_over_stroke * std::exp(-m.kappa * x);
+    return s;
+  };
+  double lo = 0, hi = h;
+  while (near(hi) > fraction * half_H_over_S) hi *= 2;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (near(mid) > fraction * half_H_over_S ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+double stokes2_second_harmonic(double a, double k, double h) {
+  const double kh = k * h, sh = std::sinh(kh);
+  return 0.25 * k * a * a * std::cosh(kh) * (2.0 + std::cosh(2.0 * kh)) / (sh * sh * sh);
+}
+
+double stokes2_elevation(double a, double k, double h, double theta) {
+  return a * std::cos(theta) + stokes2_second_harmonic(a, k, h) * std::cos(2.0 * theta);
+}
+
+double ursell_number(double H, double L, double h) { return H * L * L / (h * h * h); }
 
 }  // namespace waves

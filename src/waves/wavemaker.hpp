@@ -1,10 +1,33 @@
 // Wavemaker theory (Biesel 1951; Dean & Dalrymple 1991, sec. 6.3). No SPH in here.
 #pragma once
+#include <vector>
 
 namespace waves {
 
 // Piston wavemaker: far-field height over full stroke,
 //   H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh).
 double piston_height_over_stroke(double kh);
+
+// Flap hinged at the bed: H/S = 4 (sinh kh / kh) (kh sinh kh - cosh kh + 1) / (sinh 2kh + 2kh),
+// S the stroke at the still-water level.
+double flap_height_over_stroke(double kh);
+
+// The piston's evanescent near field (Havelock 1929): the paddle velocity expanded in the
+// depth modes gives, for each evanescent mode n, a surface amplitude at the paddle
+//   |eta_n| / S = 2 sin^2(kappa_n h) / (2 kappa_n h + sin 2 kappa_n h)
+// decaying as exp(-kappa_n x) and in quadrature with the progressive wave.
+struct EvanescentMode { double kappa, amplitude_over_stroke; };
+std::vector<EvanescentMode> piston_evanescent_modes(double depth_m, double period_s, int count, double g = 9.81);
+// Distance from the paddle beyond which the evanescent modes' summed surface amplitude is
+// below `fraction` of the progressive wave's amplitude H/2.
+double piston_near_field_extent(double depth_m, double period_s, double fraction = 0.01, double g = 9.81);
+
+// Stokes second-order free surface (Dean & Dalrymple 1991, eq. 11.36):
+//   eta = a cos(theta) + (k a^2 / 4) cosh(kh) (2 + cosh 2kh) / sinh^3(kh) cos(2 theta).
+// Valid while the Ursell number H L^2 / h^3 stays below about 26 (beyond: cnoidal waves) and the
+// second harmonic stays below a quarter of the first.
+double stokes2_elevation(double amplitude_m, double k, double depth_m, double theta);
+double stokes2_second_harmonic(double amplitude_m, double k, double depth_m);
+double ursell_number(double height_m, double wavelength_m, double depth_m);
 
 }  // namespace waves

@@ -1,11 +1,19 @@
-// Wave theory: dispersion over the whole range, spot values, Biesel, harmonic analysis.
+// Wave theory: dispersion over the whole range, spot values, evanescent roots, wavemakers,
+// Stokes, the obstacle solver against the published table, harmonic analysis and the
+// separation of incident and reflected waves.
 #define BOOST_TEST_MODULE waves
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <random>
+#include <sstream>
 
 #include "waves/dispersion.hpp"
 #include "waves/harmonics.hpp"
+#include "waves/obstacle.hpp"
+#include "waves/reflection.hpp"
 #include "waves/wavemaker.hpp"
 
 BOOST_AUTO_TEST_CASE(dispersion_spot_values_thesis_case_1) {
@@ -53,4 +61,168 @@ BOOST_AUTO_TEST_CASE(harmonic_analysis_recovers_a_synthetic_record) {
   const auto z = waves::zero_up_crossing_heights(t, e, 3.0, 19.5);
   BOOST_TEST(z.heights.size() >= 6u);
   BOOST_TEST(std::abs(z.mean - 2 * 0.05) < 0.01);
+}
+
+// ---------------------------------------------------------------- evanescent roots, wavemakers
+
+BOOST_AUTO_TEST_CASE(evanescent_roots_satisfy_their_equation) {
+  const double g = 9.81;
+  for (double d : {0.4, 0.8, 3.0})
+    for (double T : {0.8, 2.0, 6.0}) {
+      const double w = 2 * std::numbers::pi / T;
+      const auto k = waves::evanescent_wavenumbers(w, d, 50, g);
+      BOOST_TEST(k.size() == 50u);
+      for (std::size_t n = 0; n < k.size(); ++n) {
+        const double res = std::abs(g * k[n] * std::tan(k[n] * d) + w * w) / (w * w);
+        BOOST_TEST(res < 1e-9, "d " << d << " T " << T << " n " << n + 1 << ": residual " << res);
+        BOOST_TEST(k[n] * d > (n + 0.5) * std::numbers::pi);
+        BOOST_TEST(k[n] * d < (n + 1.0) * std::numbers::pi);
+      }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(flap_and_piston_limits) {
+  // Shallow water: a flap moves the column half as much on average as a piston: H/S -> kh/2.
+  BOOST_TEST(std::abs(waves::flap_height_over_stroke(1e-3) / (0.5e-3) - 1) < 1e-3);
+  BOOST_TEST(std::abs(waves::flap_height_over_stroke(400) - 2 * 399.0 / 400) < 1e-9);
+  BOOST_TEST(waves::flap_height_over_stroke(1.0) < waves::piston_height_over_stroke(1.0));
+  // The piston's near field of thesis case 1 dies out within a few depths.
+  const double x = waves::piston_near_field_extent(0.8, 2.0, 0.01);
+  BOOST_TEST(x > 0.3);
+  BOOST_TEST(x < 3 * 0.8);
+}
+
+BOOST_AUTO_TEST_CASE(stokes_second_order) {
+  const auto w = waves::dispersion(0.4, 4.1);  // thesis case 2: shallow and nonlinear
+  const double a = 0.5 * 0.1;
+  const double a2 = waves::stokes2_second_harmonic(a, w.k, 0.4);
+  BOOST_TEST(a2 > 0.0);
+  BOOST_TEST(std::abs(waves::stokes2_elevation(a, w.k, 0.4, 0.0) - (a + a2)) < 1e-15);
+  BOOST_TEST(waves::ursell_number(0.1, w.wavelength_m, 0.4) > 26.0);  // outside Stokes' range: say so
+  const auto deep = waves::dispersion(0.8, 1.0);
+  BOOST_TEST(std::abs(waves::stokes2_second_harmonic(0.02, deep.k, 0.8) / (0.5 * deep.k * 0.02 * 0.02) - 1) < 0.05);
+}
+
+// ---------------------------------------------------------------- obstacle
+namespace {
+struct Row { double K, B, d, converged, meiblack, single; };
+std::vector<Row> reference_rows() {
+  std::ifstream in(std::string(SPHFLUME_SOURCE_DIR) + "/reference_data/obstacle_linear_theory/mei_black_1969_tsai_2011.csv");
+  std::vector<Row> rows;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) { header = false; continue; }
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream is(line);
+    Row r;
+    is >> r.K >> r.B >> r.d >> r.converged >> r.meiblack >> r.single;
+    rows.push_back(r);
+  }
+  return rows;
+}
+double period_for(double K, double h = 1.0) { return 2 * std::numbers::pi / std::sqrt(K * 9.81 / h); }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(obstacle_reproduces_the_published_table) {
+  const auto rows = reference_rows();
+  BOOST_REQUIRE(rows.size() == 3u);
+  for (const Row& r : rows) {
+    const double T = period_for(r.K);
+    const auto c = waves::obstacle_reflection(1.0, r.d, r.B, T, 300);
+    BOOST_TEST(std::abs(c.Kr - r.converged) < 1e-5, "K " << r.K << ": Kr " << c.Kr << " vs " << r.converged);
+    const auto one = waves::obstacle_reflection(1.0, r.d, r.B, T, 1);
+    BOOST_TEST(std::abs(one.Kr - r.single) < 1e-6, "K " << r.K << ": single mode " << one.Kr << " vs " << r.single);
+    BOOST_TEST(std::abs(c.Kr * c.Kr + c.Kt * c.Kt - 1) < 1e-12);
+    BOOST_TEST(std::abs(one.Kr * one.Kr + one.Kt * one.Kt - 1) < 1e-12);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(obstacle_converges_with_modes) {
+  const double T = period_for(0.17);
+  double previous_change = 1;
+  for (int n : {20, 40, 80, 160}) {
+    const auto c = waves::obstacle_convergence(1.0, 0.5, 2.0, T, n);
+    BOOST_TEST(c.Kr_change < previous_change, "N " << n << ": change " << c.Kr_change);
+    previous_change = c.Kr_change;
+  }
+  BOOST_TEST(previous_change < 1e-5);
+}
+
+BOOST_AUTO_TEST_CASE(obstacle_long_wave_limit) {
+  // Long waves (kh = 0.1): reflection grows with the crest height.
+  const double T = period_for(0.01);  // kh = 0.1
+  double prev = 0;
+  for (double d : {0.2, 0.4, 0.6, 0.8}) {
+    const auto c = waves::obstacle_reflection(1.0, d, 5.0, T, 100);
+    BOOST_TEST(c.Kr > prev, "height " << d << ": Kr " << c.Kr);
+    prev = c.Kr;
+  }
+  // Long-wave theory of a rectangular step pair (Lamb): with s = sqrt(h1/h), the crest
+  // a quarter of a crest wavelength long gives the largest reflection, (1 - s^2)/(1 + s^2).
+  const double h1 = 0.5, s = std::sqrt(h1);
+  const double w = 2 * std::numbers::pi / T;
+  const double kc = waves::wavenumber(w, h1);
+  const double B = 0.5 * std::numbers::pi / kc;  // quarter crest wavelength
+  const auto c = waves::obstacle_reflection(1.0, 0.5, B, T, 200);
+  const double lw = (1 - s * s) / (1 + s * s);
+  BOOST_TEST(std::abs(c.Kr - lw) < 0.03, "quarter-wave crest: Kr " << c.Kr << ", long-wave theory " << lw);
+}
+
+// ---------------------------------------------------------------- reflection separation
+namespace {
+struct Synthetic {
+  std::vector<double> t;
+  std::vector<std::vector<double>> eta;
+};
+Synthetic synthetic(const std::vector<double>& xs, double depth, double T, double ai, double kr, double phase,
+                    double noise, unsigned seed) {
+  const double w = 2 * std::numbers::pi / T, k = waves::wavenumber(w, depth);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, noise);
+  Synthetic s;
+  s.eta.resize(xs.size());
+  for (int i = 0; i <= static_cast<int>(20 * T / 0.01); ++i) {
+    const double t = 0.01 * i;
+    s.t.push_back(t);
+    for (std::size_t p = 0; p < xs.size(); ++p) {
+      const double x = xs[p];
+      s.eta[p].push_back(ai * std::cos(k * x - w * t) + kr * ai * std::cos(-k * x - w * t + phase) +
+                         0.1 * ai * std::cos(2 * (k * x - w * t)) + n(rng));
+    }
+  }
+  return s;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(separation_recovers_synthetic_reflection) {
+  const double depth = 0.5, T = 1.5;
+  const double L = waves::dispersion(depth, T).wavelength_m;
+  const std::vector<double> x3{2.0, 2.0 + 0.1 * L, 2.0 + 0.27 * L};
+  for (double kr : {0.0, 0.1, 0.3, 0.7})
+    for (double phase : {0.0, 0.7, 2.5}) {
+      const auto s = synthetic(x3, depth, T, 0.02, kr, phase, 0.0005, 7);
+      const auto mf = waves::separate_reflection(s.t, s.eta, x3, T, depth, 0, 30, waves::ReflectionMethod::MansardFunke);
+      BOOST_TEST(std::abs(mf.Kr - kr) < 0.005, "mansard-funke Kr " << mf.Kr << " for " << kr);
+      BOOST_TEST(std::abs(mf.incident_amplitude - 0.02) < 0.0005);
+      const std::vector<std::vector<double>> two{s.eta[0], s.eta[1]};
+      const auto go = waves::separate_reflection(s.t, two, {x3[0], x3[1]}, T, depth, 0, 30,
+                                                 waves::ReflectionMethod::GodaSuzuki);
+      BOOST_TEST(std::abs(go.Kr - kr) < 0.005, "goda Kr " << go.Kr << " for " << kr);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(singular_spacing_is_refused) {
+  const double depth = 0.5, T = 1.5;
+  const double L = waves::dispersion(depth, T).wavelength_m;
+  const std::vector<double> x2{2.0, 2.0 + 0.5 * L};
+  const auto s = synthetic(x2, depth, T, 0.02, 0.3, 0.7, 0.0, 1);
+  BOOST_CHECK_THROW(waves::separate_reflection(s.t, s.eta, x2, T, depth, 0, 30, waves::ReflectionMethod::GodaSuzuki),
+                    std::invalid_argument);
+  const std::vector<double> x3{2.0, 2.0 + 0.5 * L, 2.0 + 1.0 * L};
+  const auto s3 = synthetic(x3, depth, T, 0.02, 0.3, 0.7, 0.0, 1);
+  BOOST_CHECK_THROW(
+      waves::separate_reflection(s3.t, s3.eta, x3, T, depth, 0, 30, waves::ReflectionMethod::MansardFunke),
+      std::invalid_argument);
 }
