@@ -39,6 +39,7 @@ bench: build
 report: build
 	@tools/install-deps.sh report
 	@test -f $(OUT)/demo/summary.json || $(MAKE) demo
+	@$(SPHFLUME) theory figures --out $(OUT)/theory
 	@mkdir -p $(OUT)/report
 	cd report && TEXINPUTS=.:../$(OUT)//: latexmk -pdf -interaction=nonstopmode -halt-on-error \
 	  -outdir=../$(OUT)/report report.tex >../$(OUT)/report/latexmk.log 2>&1 \

@@ -124,4 +124,28 @@ void plot_snapshot(const std::string& dir, const flume::Flume& fl) {
   }
 }
 
+void plot_obstacle_curves(const std::string& dir, const std::vector<std::string>& labels,
+                          const std::vector<std::vector<std::tuple<double, double, double>>>& series) {
+  const char* colours[] = {"#1f5fbf", "#d04010", "#2a9d40", "#8a3fb0", "#a07010"};
+  for (const Terminal& term : terminals) {
+    Gnuplot gp;
+    gp << term.set << "\n";
+    gp << "set output '" << dir << "/obstacle_curves." << term.ext << "'\n";
+    gp << "set multiplot layout 2,1 title 'Submerged impermeable rectangle, linear theory (Mei \\& Black 1969 matching)'\n";
+    gp << "set grid\nset xrange [0:3]\n";
+    for (int panel = 0; panel < 2; ++panel) {
+      gp << "set ylabel '" << (panel == 0 ? "K_r" : "K_t") << "'\n";
+      gp << (panel == 0 ? "set yrange [0:1]\nset key top right\n" : "set yrange [0.8:1.005]\nset key bottom right\n");
+      if (panel == 1) gp << "set xlabel 'kh (incident wave)'\n";
+      gp << "plot ";
+      for (std::size_t k = 0; k < series.size(); ++k)
+        gp << (k ? ", " : "") << "'-' using 1:" << (panel == 0 ? 2 : 3) << " with lines lw 2 lc rgb '"
+           << colours[k % 5] << "' title '" << labels[k] << "'";
+      gp << "\n";
+      for (const auto& s : series) gp.send1d(s);
+    }
+    gp << "unset multiplot\nset output\n";
+  }
+}
+
 }  // namespace io

@@ -2,6 +2,7 @@
 // and PDF (for the report).
 #pragma once
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "flume/flume.hpp"
@@ -17,5 +18,10 @@ void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std
                  const std::vector<std::vector<double>>& eta);
 // snapshot.png/.pdf: particles coloured by speed with velocity vectors, at the current time.
 void plot_snapshot(const std::string& dir, const flume::Flume& flume);
+
+// obstacle_curves.png/.pdf: Kr and Kt of submerged rectangles against kh. series[s] holds
+// (kh, Kr, Kt) rows for the label labels[s].
+void plot_obstacle_curves(const std::string& dir, const std::vector<std::string>& labels,
+                          const std::vector<std::vector<std::tuple<double, double, double>>>& series);
 
 }  // namespace io
