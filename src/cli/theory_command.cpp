@@ -22,6 +22,7 @@ namespace {
 struct TheoryArgs {
   double depth = 0, period = 0, stroke = 0, height = 0, width = 0;
   int modes = 300;
+  std::string paddle = "piston";
 };
 }  // namespace
 
@@ -104,6 +105,7 @@ Action add_theory_command(CLI::App& app) {
   auto* so = bies->add_option("--stroke", a->stroke, "Full paddle stroke S [m]")->check(CLI::PositiveNumber);
   auto* ho = bies->add_option("--height", a->height, "Target wave height H [m]")->check(CLI::PositiveNumber);
   so->excludes(ho);
+  bies->add_option("--type", a->paddle, "piston (default) or flap (hinged at the bed)")->check(CLI::IsMember({"piston", "flap"}));
   CLI::App* obs = theory->add_subcommand(
       "obstacle",
       "Reflection Kr and transmission Kt of a submerged impermeable rectangle on the bed (Mei & Black 1969 "
@@ -147,10 +149,21 @@ Action add_theory_command(CLI::App& app) {
         std::cerr << "sphflume theory biesel: give --stroke or --height\n";
         return exit_bad_input;
       }
-      const double ratio = waves::piston_height_over_stroke(w.kh);
+      const bool piston = a->paddle == "piston";
+      const double ratio = piston ? waves::piston_height_over_stroke(w.kh) : waves::flap_height_over_stroke(w.kh);
       const double S = so->count() ? a->stroke : a->height / ratio;
-      j = {{"depth", a->depth}, {"period", a->period}, {"kh", w.kh}, {"wavelength", w.wavelength_m},
+      j = {{"depth", a->depth}, {"period", a->period}, {"type", a->paddle}, {"kh", w.kh}, {"wavelength", w.wavelength_m},
            {"H_over_S", ratio}, {"stroke", S}, {"H", ratio * S}};
+      if (piston) {
+        // Where the evanescent near field has died out to 1 % of the progressive amplitude.
+        j["near_field_extent_m"] = waves::piston_near_field_extent(a->depth, a->period, 0.01);
+        const auto modes = waves::piston_evanescent_modes(a->depth, a->period, 3);
+        nlohmann::json ev = nlohmann::json::array();
+        for (const auto& m : modes) ev.push_back({{"kappa", m.kappa}, {"amplitude_over_stroke", m.amplitude_over_stroke}});
+        j["evanescent_modes"] = ev;
+        const double L = w.wavelength_m;
+        j["ursell_number"] = waves::ursell_number(ratio * S, L, a->depth);
+      }
     }
     std::cout << j.dump(2) << "\n";
     return exit_ok;
