@@ -232,7 +232,7 @@ const Health& Solver::step(double dt_limit) {
     for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
   time_ += dt;
   ++steps_;
-  check_health(dt);
+  check_health();
   return health_;
 }
 
@@ -252,7 +252,7 @@ const Health& Solver::settle(double duration_s, double timescale_s) {
   return health_;
 }
 
-void Solver::check_health(double) {
+void Solver::check_health() {
   const auto& f = fluid_;
   const std::size_t n = f.size();
   const double rho0 = config_.eos.rho0, bound = config_.max_density_deviation;

@@ -101,7 +101,7 @@ class Solver {
   void move_walls(double t);
   void compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
                      const std::vector<double>& rho);
-  void check_health(double dt);
+  void check_health();
   double damping_timescale_s_ = 0;  // > 0 only while settling
 
   PhysicsConfig config_;
