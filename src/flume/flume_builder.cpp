@@ -149,6 +149,15 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   cfg.eos.c0 = spec_.sound_speed_mps ? *spec_.sound_speed_mps : spec_.mach_factor * v_scale;
   if (spec_.gravity) cfg.gravity = sph::Gravity{g};
   if (spec_.artificial_viscosity) cfg.artificial_viscosity = sph::ArtificialViscosity{spec_.av_alpha, spec_.av_beta};
+  if (spec_.laminar_viscosity) cfg.laminar_viscosity = sph::LaminarViscosity{spec_.kinematic_viscosity_m2ps};
+  if (spec_.density_diffusion) {
+    sph::DensityDiffusion dd;
+    dd.delta = spec_.diffusion_delta;
+    dd.variant = spec_.diffusion_variant == "molteni_colagrossi" ? sph::DensityDiffusion::Variant::MolteniColagrossi
+                                                                  : sph::DensityDiffusion::Variant::Fourtakas;
+    dd.still_level_m = d;
+    cfg.density_diffusion = dd;
+  }
   if (spec_.lennard_jones_wall) {
     sph::LennardJonesWall lj;
     lj.D = spec_.lj_strength_m2ps2 ? *spec_.lj_strength_m2ps2 : lj_strength_factor * g * d;

@@ -70,6 +70,11 @@ struct FlumeSpec {
   sph::KernelType kernel = sph::KernelType::CubicSpline;
   bool artificial_viscosity = true;
   double av_alpha = 0.1, av_beta = 0.0;  // thesis preset: see README "Choices"
+  bool laminar_viscosity = false;
+  double kinematic_viscosity_m2ps = 1e-6;
+  bool density_diffusion = false;
+  double diffusion_delta = 0.1;
+  std::string diffusion_variant = "fourtakas";  // or "molteni_colagrossi"
   bool gravity = true;
   double g_mps2 = 9.81;
   bool lennard_jones_wall = true;

@@ -77,17 +77,22 @@ SurfaceSample free_surface_elevation(const sph::FluidParticles& f, sph::KernelTy
                                      double still_level_m) {
   const double reach = sph::kernel_support_ratio(kernel) * h;
   const Near n = particles_near_line(f, nullptr, x_m, reach, 0, false);
-  if (kernel == sph::KernelType::CubicSpline)
-    return surface(sph::CubicSpline(h), n, dx, x_m, bed_y_m, still_level_m);
-  return surface(sph::Gaussian(h), n, dx, x_m, bed_y_m, still_level_m);
+  switch (kernel) {
+    case sph::KernelType::Gaussian: return surface(sph::Gaussian(h), n, dx, x_m, bed_y_m, still_level_m);
+    case sph::KernelType::WendlandC2: return surface(sph::WendlandC2(h), n, dx, x_m, bed_y_m, still_level_m);
+    default: return surface(sph::CubicSpline(h), n, dx, x_m, bed_y_m, still_level_m);
+  }
 }
 
 ProbeSample probe(const sph::FluidParticles& f, const sph::TaitEOS& eos, sph::KernelType kernel,
                   double h, double x_m, double y_m) {
   const double reach = sph::kernel_support_ratio(kernel) * h;
   const Near n = particles_near_line(f, &eos, x_m, reach, y_m, true);
-  if (kernel == sph::KernelType::CubicSpline) return interpolate(sph::CubicSpline(h), n, x_m, y_m);
-  return interpolate(sph::Gaussian(h), n, x_m, y_m);
+  switch (kernel) {
+    case sph::KernelType::Gaussian: return interpolate(sph::Gaussian(h), n, x_m, y_m);
+    case sph::KernelType::WendlandC2: return interpolate(sph::WendlandC2(h), n, x_m, y_m);
+    default: return interpolate(sph::CubicSpline(h), n, x_m, y_m);
+  }
 }
 
 }  // namespace flume

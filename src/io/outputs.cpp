@@ -132,6 +132,11 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
   if (cfg.artificial_viscosity)
     j["artificial_viscosity"] = {{"alpha", cfg.artificial_viscosity->alpha}, {"beta", cfg.artificial_viscosity->beta},
                                  {"eta2_over_h2", 0.01}};
+  if (cfg.laminar_viscosity) j["laminar_viscosity"] = {{"kinematic_viscosity_m2ps", cfg.laminar_viscosity->nu}};
+  if (cfg.density_diffusion)
+    j["density_diffusion"] = {{"delta", cfg.density_diffusion->delta},
+                              {"variant", cfg.density_diffusion->variant == sph::DensityDiffusion::Variant::Fourtakas
+                                              ? "fourtakas" : "molteni_colagrossi"}};
   if (cfg.lennard_jones_wall)
     j["lennard_jones_wall"] = {{"strength_m2ps2", cfg.lennard_jones_wall->D}, {"r0_m", cfg.lennard_jones_wall->r0},
                                {"p1", sph::LennardJonesWall::p1}, {"p2", sph::LennardJonesWall::p2}};

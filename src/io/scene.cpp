@@ -232,7 +232,8 @@ std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, c
   return rows;
 }
 
-const std::vector<std::string> known_effects{"artificial_viscosity", "gravity", "lennard_jones_wall", "energy"};
+const std::vector<std::string> known_effects{"artificial_viscosity", "laminar_viscosity", "density_diffusion",
+                                             "gravity", "lennard_jones_wall", "energy"};
 const std::map<std::string, std::vector<std::string>> presets{
     {"thesis", {"artificial_viscosity", "gravity", "lennard_jones_wall"}}};
 
@@ -434,8 +435,10 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   std::vector<std::string> effects = presets.at(s.preset);
   if (const toml::table* pt = top.table("physics")) {
     Reader ph(*pt, "physics", file, line_of(*pt));
-    const std::string kernel = ph.string("kernel", "cubic_spline", {"cubic_spline", "gaussian"});
-    s.kernel = kernel == "gaussian" ? sph::KernelType::Gaussian : sph::KernelType::CubicSpline;
+    const std::string kernel = ph.string("kernel", "cubic_spline", {"cubic_spline", "gaussian", "wendland_c2"});
+    s.kernel = kernel == "gaussian"      ? sph::KernelType::Gaussian
+               : kernel == "wendland_c2" ? sph::KernelType::WendlandC2
+                                         : sph::KernelType::CubicSpline;
     if (ph.has("effects")) {
       effects = ph.strings("effects");
       std::set<std::string> uniq;
@@ -449,6 +452,9 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
       }
       if (std::find(effects.begin(), effects.end(), "lennard_jones_wall") == effects.end())
         ph.fail("effects", "a wall model is required (\"lennard_jones_wall\")");
+      if (std::find(effects.begin(), effects.end(), "artificial_viscosity") != effects.end() &&
+          std::find(effects.begin(), effects.end(), "laminar_viscosity") != effects.end())
+        ph.fail("effects", "artificial_viscosity and laminar_viscosity are exclusive: list one");
     }
     auto listed = [&](const std::string& e) { return std::find(effects.begin(), effects.end(), e) != effects.end(); };
     auto effect_table = [&](const std::string& e) -> std::optional<Reader> {
@@ -460,6 +466,15 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
     if (auto r = effect_table("artificial_viscosity")) {
       s.av_alpha = r->number("alpha", s.av_alpha, 0, 10);
       s.av_beta = r->number("beta", s.av_beta, 0, 10);
+      r->finish();
+    }
+    if (auto r = effect_table("laminar_viscosity")) {
+      s.kinematic_viscosity_m2ps = r->number("kinematic_viscosity_m2ps", s.kinematic_viscosity_m2ps, 0, 10, true);
+      r->finish();
+    }
+    if (auto r = effect_table("density_diffusion")) {
+      s.diffusion_delta = r->number("delta", s.diffusion_delta, 0, 1, true);
+      s.diffusion_variant = r->string("variant", s.diffusion_variant, {"fourtakas", "molteni_colagrossi"});
       r->finish();
     }
     if (auto r = effect_table("gravity")) { s.g_mps2 = r->number("g_mps2", 9.81, 0, 1e3, true); r->finish(); }
@@ -484,6 +499,8 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   }
   auto listed = [&](const std::string& e) { return std::find(effects.begin(), effects.end(), e) != effects.end(); };
   s.artificial_viscosity = listed("artificial_viscosity");
+  s.laminar_viscosity = listed("laminar_viscosity");
+  s.density_diffusion = listed("density_diffusion");
   s.gravity = listed("gravity");
   s.lennard_jones_wall = listed("lennard_jones_wall");
   s.energy = listed("energy");

@@ -45,6 +45,26 @@ struct EnergyEquation {
   static constexpr std::string_view name = "energy";
 };
 
+// Laminar viscosity (Morris, Fox & Zhu 1997, in the form of Lo & Shao 2002):
+//   dv_i/dt += sum_j m_j 4 nu (r_ij . grad_i W_ij) / ((rho_i + rho_j)(r_ij^2 + eta^2)) v_ij.
+// The alternative to the artificial viscosity; a scene takes one or the other.
+struct LaminarViscosity {
+  double nu = 1e-6;  // kinematic viscosity [m^2/s]
+  static constexpr std::string_view name = "laminar_viscosity";
+};
+
+// Density diffusion (delta-SPH): drho_i/dt += delta h c0 Laplacian(rho), the Laplacian in
+// Brookshaw's form 2 sum_j V_j (rho_i - rho_j) (r_ij . grad_i W_ij) / (r_ij^2 + eta^2).
+// Molteni & Colagrossi (2009) diffuse the whole density; Fourtakas et al. (2019) only its
+// departure from the hydrostatic profile rho_H(y) = rho0 (1 + rho0 g (y_s - y) / B)^(1/gamma),
+// so a still tank stays hydrostatic near its free surface and bed.
+struct DensityDiffusion {
+  enum class Variant { MolteniColagrossi, Fourtakas } variant = Variant::Fourtakas;
+  double delta = 0.1;                // [-]
+  double still_level_m = 0.0;        // y_s of the hydrostatic profile (Fourtakas)
+  static constexpr std::string_view name = "density_diffusion";
+};
+
 // Gravity as a body force per unit mass, -g in y.
 struct Gravity {
   double g = 9.81;  // [m/s^2]

@@ -13,10 +13,15 @@
 
 namespace sph {
 
+enum class ViscosityModel { None, Artificial, Laminar };
+
 struct RateInputs {
   const double *x, *y, *vx, *vy, *rho, *p_over_rho2, *c;
   double mass, h, eta2;
   ArtificialViscosity av;
+  double nu = 0;              // laminar kinematic viscosity [m^2/s]
+  double diffusion = 0;       // 2 delta h c0 of the density diffusion [m^2/s]
+  const double* rho_h = nullptr;  // hydrostatic density per particle (Fourtakas), or all rho0
 };
 struct RateOutputs {
   double *ax, *ay, *drho, *mu_max;
@@ -26,7 +31,7 @@ struct RateOutputs {
 // the Gaussian's 3h support. A particle with more means the fluid has collapsed.
 constexpr std::uint32_t max_neighbours = 512;
 
-template <class Kernel, bool WithViscosity>
+template <class Kernel, ViscosityModel Visc, bool WithDiffusion>
 std::uint64_t fluid_pair_pass(const Kernel& W, const NeighbourGrid& grid, std::size_t n,
                               const RateInputs& in, const RateOutputs& out) {
   const double support2 = W.support() * W.support();
@@ -41,6 +46,9 @@ std::uint64_t fluid_pair_pass(const Kernel& W, const NeighbourGrid& grid, std::s
     const double *__restrict X = in.x, *__restrict Y = in.y, *__restrict VX = in.vx, *__restrict VY = in.vy;
     const double *__restrict PR = in.p_over_rho2, *__restrict C = in.c, *__restrict RHO = in.rho;
     const double h = in.h, eta2 = in.eta2, alpha = in.av.alpha, beta = in.av.beta;
+    const double four_nu = 4.0 * in.nu, diffusion = in.diffusion;
+    const double *__restrict RH = in.rho_h;
+    const double rhoh_i = WithDiffusion ? RH[i] : 0.0;
     // Two phases per particle: collect the neighbours inside the support (a branch-free
     // compress over the candidate ranges), then evaluate the pair terms on them only, in
     // the same order. i itself (r = 0) and coincident particles contribute nothing.
@@ -63,8 +71,12 @@ std::uint64_t fluid_pair_pass(const Kernel& W, const NeighbourGrid& grid, std::s
       const double vx = vxi - VX[j], vy = vyi - VY[j];        // v_ij
       const double vr = vx * rx + vy * ry;
       drho += vr * F;  // continuity: drho_i/dt = sum_j m_j v_ij . grad_i W_ij
+      if constexpr (WithDiffusion) {
+        // delta-SPH: (2 delta h c0) V_j (rho_i - rho_j - (rho_H,i - rho_H,j)) F r^2 / (r^2 + eta^2); m_j applied below
+        drho += diffusion / RHO[j] * ((rhoi - RHO[j]) - (rhoh_i - RH[j])) * F * r2 / (r2 + eta2);
+      }
       double coeff = pi_term + PR[j];  // p_i/rho_i^2 + p_j/rho_j^2
-      if constexpr (WithViscosity) {
+      if constexpr (Visc == ViscosityModel::Artificial) {
         const double mu = h * vr / (r2 + eta2);
         const double pij = ArtificialViscosity::pi_ij(alpha, beta, mu, 0.5 * (ci + C[j]), 0.5 * (rhoi + RHO[j]));
         coeff += vr < 0.0 ? pij : 0.0;
@@ -72,6 +84,12 @@ std::uint64_t fluid_pair_pass(const Kernel& W, const NeighbourGrid& grid, std::s
       }
       ax -= coeff * F * rx;  // momentum: dv_i/dt = -sum_j m_j (...) grad_i W_ij
       ay -= coeff * F * ry;
+      if constexpr (Visc == ViscosityModel::Laminar) {
+        // Morris et al. (1997), Lo & Shao (2002): + m_j 4 nu F r^2 / ((rho_i + rho_j)(r^2 + eta^2)) v_ij
+        const double lam = four_nu * F * r2 / ((rhoi + RHO[j]) * (r2 + eta2));
+        ax += lam * vx;
+        ay += lam * vy;
+      }
     }
     if (m >= max_neighbours - 1) overflow = true;
     local = m;

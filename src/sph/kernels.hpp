@@ -56,4 +56,27 @@ struct Gaussian {
   double grad_over_r_inside(double r) const { return -2.0 * sigma * inv_h2 * std::exp(-r * r * inv_h2); }
 };
 
+// Wendland C2 kernel in 2-D (Wendland 1995; Dehnen & Aly 2012): W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1)
+// for q < 2. Positive Fourier transform, so no pairing instability at large h/dx.
+struct WendlandC2 {
+  static constexpr std::string_view name = "wendland_c2";
+  static constexpr double support_ratio = 2.0;
+  double h, inv_h, sigma, grad_factor;
+  explicit WendlandC2(double h_)
+      : h(h_), inv_h(1.0 / h_), sigma(7.0 / (4.0 * std::numbers::pi * h_ * h_)), grad_factor(-5.0 * sigma / (h_ * h_)) {}
+  double support() const { return support_ratio * h; }
+  double W(double r) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q, t2 = t * t;
+    return sigma * t2 * t2 * (2.0 * q + 1.0);
+  }
+  // dW/dr / r = -5 sigma / h^2 (1 - q/2)^3
+  double grad_over_r(double r) const { return r * inv_h < 2.0 ? grad_over_r_inside(r) : 0.0; }
+  double grad_over_r_inside(double r) const {
+    const double t = 1.0 - 0.5 * r * inv_h;
+    return grad_factor * t * t * t;
+  }
+};
+
 }  // namespace sph

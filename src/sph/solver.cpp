@@ -11,15 +11,29 @@
 namespace sph {
 
 std::string kernel_name(KernelType k) {
-  return std::string(k == KernelType::CubicSpline ? CubicSpline::name : Gaussian::name);
+  switch (k) {
+    case KernelType::CubicSpline: return std::string(CubicSpline::name);
+    case KernelType::Gaussian: return std::string(Gaussian::name);
+    case KernelType::WendlandC2: return std::string(WendlandC2::name);
+  }
+  return "?";
 }
 double kernel_support_ratio(KernelType k) {
-  return k == KernelType::CubicSpline ? CubicSpline::support_ratio : Gaussian::support_ratio;
+  switch (k) {
+    case KernelType::CubicSpline: return CubicSpline::support_ratio;
+    case KernelType::Gaussian: return Gaussian::support_ratio;
+    case KernelType::WendlandC2: return WendlandC2::support_ratio;
+  }
+  return 2.0;
 }
 
 std::vector<std::string> PhysicsConfig::effect_names() const {
   std::vector<std::string> n{"continuity", "pressure_gradient", "tait_eos", kernel_name(kernel)};
   if (artificial_viscosity) n.emplace_back(ArtificialViscosity::name);
+  if (laminar_viscosity) n.emplace_back(LaminarViscosity::name);
+  if (density_diffusion)
+    n.emplace_back(std::string(DensityDiffusion::name) +
+                   (density_diffusion->variant == DensityDiffusion::Variant::Fourtakas ? " (fourtakas)" : " (molteni_colagrossi)"));
   if (gravity) n.emplace_back(Gravity::name);
   if (lennard_jones_wall) n.emplace_back(LennardJonesWall::name);
   if (energy) n.emplace_back(EnergyEquation::name);
@@ -58,6 +72,8 @@ Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
     : config_(std::move(config)), fluid_(std::move(fluid)), walls_(std::move(walls)),
       motions_(std::move(motions)) {
   const auto& c = config_;
+  if (c.artificial_viscosity && c.laminar_viscosity)
+    throw std::invalid_argument("Solver: artificial and laminar viscosity are exclusive");
   if (!(c.spacing_m > 0) || !(c.smoothing_length_m > 0) || !(c.eos.c0 > 0) || !(c.eos.rho0 > 0))
     throw std::invalid_argument("Solver: spacing, smoothing length, c0 and rho0 must be positive");
   if (fluid_.size() == 0) throw std::invalid_argument("Solver: no fluid particles");
@@ -99,11 +115,21 @@ void Solver::move_walls(double t) {
   }
 }
 
+// The scene's choices resolved once per call into one compiled combination of the pair loop.
+template <class Kernel, ViscosityModel V>
+static std::uint64_t run_fluid_pass(const Kernel& W, bool diffusion, const NeighbourGrid& g, std::size_t n,
+                                    const RateInputs& in, const RateOutputs& out) {
+  return diffusion ? fluid_pair_pass<Kernel, V, true>(W, g, n, in, out)
+                   : fluid_pair_pass<Kernel, V, false>(W, g, n, in, out);
+}
 template <class Kernel>
-static std::uint64_t run_fluid_pass(const Kernel& W, bool with_av, const NeighbourGrid& g,
+static std::uint64_t run_fluid_pass(const Kernel& W, ViscosityModel v, bool diffusion, const NeighbourGrid& g,
                                     std::size_t n, const RateInputs& in, const RateOutputs& out) {
-  return with_av ? fluid_pair_pass<Kernel, true>(W, g, n, in, out)
-                 : fluid_pair_pass<Kernel, false>(W, g, n, in, out);
+  switch (v) {
+    case ViscosityModel::Artificial: return run_fluid_pass<Kernel, ViscosityModel::Artificial>(W, diffusion, g, n, in, out);
+    case ViscosityModel::Laminar: return run_fluid_pass<Kernel, ViscosityModel::Laminar>(W, diffusion, g, n, in, out);
+    default: return run_fluid_pass<Kernel, ViscosityModel::None>(W, diffusion, g, n, in, out);
+  }
 }
 
 void Solver::compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
@@ -125,14 +151,30 @@ void Solver::compute_rates(const std::vector<double>& vx, const std::vector<doub
                 config_.artificial_viscosity.value_or(ArtificialViscosity{})};
   RateOutputs out{f.ax.data(), f.ay.data(), f.drho.data(), mu_max_.data()};
   const bool av = config_.artificial_viscosity.has_value();
-  if (config_.kernel == KernelType::CubicSpline) {
-    const CubicSpline W(h);
-    pairs_ = run_fluid_pass(W, av, fluid_grid_, n, in, out);
+  const ViscosityModel visc = av ? ViscosityModel::Artificial
+                                 : (config_.laminar_viscosity ? ViscosityModel::Laminar : ViscosityModel::None);
+  if (config_.laminar_viscosity) in.nu = config_.laminar_viscosity->nu;
+  const bool diffusion = config_.density_diffusion.has_value();
+  if (diffusion) {
+    const auto& dd = *config_.density_diffusion;
+    in.diffusion = 2.0 * dd.delta * h * eos.c0;
+    rho_h_.resize(n);
+    const bool hydro = dd.variant == DensityDiffusion::Variant::Fourtakas;
+    const double g = config_.gravity ? config_.gravity->g : 0.0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      rho_h_[i] = hydro ? eos.hydrostatic_density(std::max(dd.still_level_m - f.y[i], -0.5 * eos.B() / (eos.rho0 * g + 1e-300)), g)
+                        : eos.rho0;
+    in.rho_h = rho_h_.data();
+  }
+  auto passes = [&](const auto& W) {
+    pairs_ = run_fluid_pass(W, visc, diffusion, fluid_grid_, n, in, out);
     if (config_.energy) energy_pass(W, fluid_grid_, n, in, av, f.de.data());
-  } else {
-    const Gaussian W(h);
-    pairs_ = run_fluid_pass(W, av, fluid_grid_, n, in, out);
-    if (config_.energy) energy_pass(W, fluid_grid_, n, in, av, f.de.data());
+  };
+  switch (config_.kernel) {
+    case KernelType::CubicSpline: passes(CubicSpline(h)); break;
+    case KernelType::Gaussian: passes(Gaussian(h)); break;
+    case KernelType::WendlandC2: passes(WendlandC2(h)); break;
   }
   if (config_.lennard_jones_wall && walls_.size() > 0)
     lennard_jones_pass(*config_.lennard_jones_wall, wall_grid_, walls_, n, f.x.data(),
@@ -159,9 +201,9 @@ TimeStepInfo Solver::time_step_bound() const {
   info.courant = ts.courant * h / (c_max_ + v_max_);
   // Viscous: the effective kinematic viscosity of the artificial viscosity,
   // nu = alpha h c0 / 8 in 2-D (Monaghan 2005).
-  const double nu = config_.artificial_viscosity
-                        ? config_.artificial_viscosity->alpha * h * config_.eos.c0 / 8.0
-                        : 0.0;
+  const double nu = config_.artificial_viscosity ? config_.artificial_viscosity->alpha * h * config_.eos.c0 / 8.0
+                    : config_.laminar_viscosity  ? config_.laminar_viscosity->nu
+                                                 : 0.0;
   info.viscous = nu > 0 ? ts.viscous * h * h / nu : ts.max_dt_s;
   info.force = a_max_ > 0 ? ts.force * std::sqrt(h / a_max_) : ts.max_dt_s;
   info.dt = std::min({info.courant, info.viscous, info.force, ts.max_dt_s});

@@ -15,7 +15,7 @@
 
 namespace sph {
 
-enum class KernelType { CubicSpline, Gaussian };
+enum class KernelType { CubicSpline, Gaussian, WendlandC2 };
 std::string kernel_name(KernelType k);
 double kernel_support_ratio(KernelType k);
 
@@ -38,6 +38,8 @@ struct PhysicsConfig {
   TaitEOS eos;
   std::optional<Gravity> gravity;
   std::optional<ArtificialViscosity> artificial_viscosity;
+  std::optional<LaminarViscosity> laminar_viscosity;   // exclusive with artificial_viscosity
+  std::optional<DensityDiffusion> density_diffusion;
   std::optional<LennardJonesWall> lennard_jones_wall;
   bool energy = false;              // integrate the energy equation
   TimeStepControl time_step;
@@ -111,7 +113,7 @@ class Solver {
   bool walls_move_ = false;
   NeighbourGrid fluid_grid_, wall_grid_;
   // Scratch (not state): predicted velocity and density, per-particle max |mu_ij|.
-  std::vector<double> vx_pred_, vy_pred_, rho_pred_, mu_max_;
+  std::vector<double> vx_pred_, vy_pred_, rho_pred_, mu_max_, rho_h_;
   std::vector<std::uint32_t> perm_;
   std::vector<double> scratch_;
   double time_ = 0;

@@ -79,9 +79,26 @@ BOOST_AUTO_TEST_CASE(gaussian_integrates_to_one) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(wendland_c2_integrates_to_one) {
+  for (double h : {0.01, 0.096, 1.0}) {
+    const sph::WendlandC2 W(h);
+    const double I = integrate_2d(W, 0, h) + integrate_2d(W, h, 2 * h);
+    BOOST_TEST_MESSAGE("wendland C2, h = " << h << ": integral - 1 = " << I - 1.0);
+    BOOST_TEST(std::abs(I - 1.0) < 1e-6, "h = " << h << ": integral " << I);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(gradients_are_the_derivative_of_W) {
   check_gradient(sph::CubicSpline(0.096));
   check_gradient(sph::Gaussian(0.096));
+  check_gradient(sph::WendlandC2(0.096));
+  // The branch-free forms used in the pair loop agree with the plain ones inside the support.
+  const sph::CubicSpline C(0.096);
+  const sph::WendlandC2 Wc(0.096);
+  for (double q = 0.01; q < 2.0; q += 0.013) {
+    BOOST_TEST(std::abs(C.grad_over_r_inside(q * 0.096) - C.grad_over_r(q * 0.096)) <= 1e-12 * std::abs(C.grad_over_r(q * 0.096)));
+    BOOST_TEST(std::abs(Wc.grad_over_r_inside(q * 0.096) - Wc.grad_over_r(q * 0.096)) <= 1e-12 * std::abs(Wc.grad_over_r(q * 0.096)) + 1e-300);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(lattice_sums_are_consistent) {
@@ -90,4 +107,7 @@ BOOST_AUTO_TEST_CASE(lattice_sums_are_consistent) {
     check_lattice(sph::CubicSpline(ratio * dx), dx);
     check_lattice(sph::Gaussian(ratio * dx), dx);
   }
+  // Wendland C2 is flatter: its lattice sums reach 1 % only from h/dx = 1.5 (at 1.2 its
+  // first moment is 0.964); DualSPHysics uses h = 1.7 dx with it.
+  for (double ratio : {1.5, 2.0}) check_lattice(sph::WendlandC2(ratio * 0.08), 0.08);
 }

@@ -1,0 +1,75 @@
+// The optional effects on states whose answer is known: the Fourtakas density diffusion
+// vanishes on a hydrostatic tank while Molteni & Colagrossi's does not; the laminar
+// viscosity gives nu Laplacian(u) for a parabolic shear; an absent effect changes nothing.
+#define BOOST_TEST_MODULE effects
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <string>
+
+#include "flume/flume.hpp"
+#include "io/scene.hpp"
+#include "sph/solver.hpp"
+
+namespace {
+flume::FlumeSpec tank(const std::string& effects, const std::string& extra = "") {
+  return io::parse_scene("[scene]\nname = \"t\"\nduration_s = 1.0\nsettle_s = 0\n[fluid]\ndepth_m = 0.5\n"
+                         "[resolution]\nparticles_per_depth = 10\n[tank]\nlength_m = 2.0\n"
+                         "[physics]\nkernel = \"wendland_c2\"\neffects = " + effects + "\n" + extra,
+                         "effects.toml");
+}
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(fourtakas_diffusion_vanishes_on_a_hydrostatic_tank) {
+  // At t = 0 the velocities are zero, so the density rate is the diffusion term alone.
+  const auto base = tank("[\"gravity\", \"lennard_jones_wall\"]");
+  const auto fourtakas = tank("[\"density_diffusion\", \"gravity\", \"lennard_jones_wall\"]");
+  const auto mc = tank("[\"density_diffusion\", \"gravity\", \"lennard_jones_wall\"]",
+                       "[physics.density_diffusion]\nvariant = \"molteni_colagrossi\"\n");
+  const flume::Flume a(base), b(fourtakas), c(mc);
+  BOOST_TEST(max_abs(a.solver().fluid().drho) == 0.0);
+  const double rb = max_abs(b.solver().fluid().drho), rc = max_abs(c.solver().fluid().drho);
+  BOOST_TEST_MESSAGE("max |drho/dt| at rest: fourtakas " << rb << ", molteni-colagrossi " << rc << " kg/m^3/s");
+  BOOST_TEST(rb < 1e-9);
+  BOOST_TEST(rc > 1.0);  // the hydrostatic stratification diffuses at the surface and bed
+}
+
+BOOST_AUTO_TEST_CASE(laminar_viscosity_gives_nu_laplacian) {
+  // A square of particles at rho0 (p = 0) with u = A y^2: interior a_x = nu d2u/dy2 = 2 nu A.
+  const double dx = 0.01, h = 1.2 * dx, nu = 1e-3, A = 3.0;
+  sph::FluidParticles f;
+  const int n = 40;
+  f.resize(n * n, false);
+  f.mass = 1000.0 * dx * dx;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i * n + j);
+      f.x[k] = (i + 0.5) * dx;
+      f.y[k] = (j + 0.5) * dx;
+      f.vx[k] = A * f.y[k] * f.y[k];
+      f.vy[k] = 0;
+      f.rho[k] = 1000.0;
+      f.id[k] = static_cast<std::uint32_t>(k);
+    }
+  sph::PhysicsConfig cfg;
+  cfg.kernel = sph::KernelType::WendlandC2;
+  cfg.spacing_m = dx;
+  cfg.smoothing_length_m = h;
+  cfg.eos.c0 = 10.0;
+  cfg.laminar_viscosity = sph::LaminarViscosity{nu};
+  cfg.domain = {-0.1, -0.1, 0.5, 0.5};
+  const sph::Solver s(cfg, f, sph::WallParticles{}, {});
+  const auto& g = s.fluid();
+  int checked = 0;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    if (g.x[k] < 0.15 || g.x[k] > 0.25 || g.y[k] < 0.15 || g.y[k] > 0.25) continue;
+    BOOST_TEST(std::abs(g.ax[k] / (2 * nu * A) - 1) < 0.05, "a_x " << g.ax[k] << " vs " << 2 * nu * A);
+    BOOST_TEST(std::abs(g.ay[k]) < 1e-9);
+    ++checked;
+  }
+  BOOST_TEST(checked > 50);
+}
