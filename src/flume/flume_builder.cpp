@@ -165,6 +165,8 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     cfg.lennard_jones_wall = lj;
   }
   cfg.energy = spec_.energy;
+  if (spec_.absorber.type == "sponge")
+    cfg.sponge = sph::SpongeLayer{L - spec_.absorber.length_m, L, spec_.absorber.strength_per_s};
   cfg.time_step = spec_.time_step;
   cfg.max_density_deviation = spec_.max_density_deviation;
   double ymin = 0;

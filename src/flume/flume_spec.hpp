@@ -21,6 +21,14 @@ struct WavemakerSpec {
   std::vector<double> trajectory_t, trajectory_x;
 };
 
+// Absorber at the far end. "none": a plain wall (the thesis's "no treatment"). "sponge": a
+// velocity-relaxation zone over the last length_m of the tank.
+struct AbsorberSpec {
+  std::string type = "none";
+  double length_m = 0;
+  double strength_per_s = 0;  // sigma_max
+};
+
 struct ObstacleSpec {
   std::string name;
   std::vector<Point> polygon;  // outline of the solid, counter-clockwise after building
@@ -63,6 +71,7 @@ struct FlumeSpec {
   std::vector<Point> bed;          // bed surface polyline; empty = flat at y = 0
   double wall_spacing_ratio = 1.0; // wall-particle spacing / dx
   WavemakerSpec wavemaker;
+  AbsorberSpec absorber;
   std::vector<ObstacleSpec> obstacles;
   std::vector<GaugeSpec> gauges;
   std::vector<ProbeSpec> probes;

@@ -137,6 +137,9 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
     j["density_diffusion"] = {{"delta", cfg.density_diffusion->delta},
                               {"variant", cfg.density_diffusion->variant == sph::DensityDiffusion::Variant::Fourtakas
                                               ? "fourtakas" : "molteni_colagrossi"}};
+  if (cfg.sponge)
+    j["sponge_layer"] = {{"x_start_m", cfg.sponge->x_start_m}, {"x_end_m", cfg.sponge->x_end_m},
+                         {"strength_per_s", cfg.sponge->sigma_max_per_s}};
   if (cfg.lennard_jones_wall)
     j["lennard_jones_wall"] = {{"strength_m2ps2", cfg.lennard_jones_wall->D}, {"r0_m", cfg.lennard_jones_wall->r0},
                                {"p1", sph::LennardJonesWall::p1}, {"p2", sph::LennardJonesWall::p2}};

@@ -350,6 +350,18 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
     throw SceneError(file, res.line(), "resolution", "about " + std::to_string(static_cast<long>(cells)) +
                      " particles would not fit in memory (limit " + std::to_string(max_particles) + ")");
 
+  // [absorber] (optional)
+  if (const toml::table* at = top.table("absorber")) {
+    Reader ab(*at, "absorber", file, line_of(*at));
+    s.absorber.type = ab.string("type", std::nullopt, {"none", "sponge"});
+    if (s.absorber.type == "sponge") {
+      s.absorber.length_m = ab.number("length_m", std::nullopt, 0, 0.5 * s.length_m, true);
+      const double w = s.wavemaker.period_s > 0 ? 2.0 * 3.141592653589793 / s.wavemaker.period_s : 0.0;
+      s.absorber.strength_per_s = ab.number("strength_per_s", w > 0 ? std::optional<double>(2.0 * w) : std::nullopt, 0, 1e4, true);
+    }
+    ab.finish();
+  }
+
   // [[obstacle]]
   if (const toml::node* on = top.node("obstacle")) {
     const toml::array* arr = on->as_array();

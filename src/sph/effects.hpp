@@ -2,6 +2,7 @@
 // Every effect here is optional: when a scene does not list it, it is not instantiated in
 // the pair loop (see interaction.hpp), not allocated and not written.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -63,6 +64,20 @@ struct DensityDiffusion {
   double delta = 0.1;                // [-]
   double still_level_m = 0.0;        // y_s of the hydrostatic profile (Fourtakas)
   static constexpr std::string_view name = "density_diffusion";
+};
+
+// Sponge layer: velocity relaxation over a zone x_start < x < x_end, applied after each step
+// as v <- v exp(-dt sigma(x)), sigma = sigma_max s^2 (3 - 2 s) with s = (x - x_start)/(x_end - x_start)
+// (a smooth ramp, zero slope at both ends, so the zone's start reflects little).
+struct SpongeLayer {
+  double x_start_m = 0, x_end_m = 0;
+  double sigma_max_per_s = 0;
+  static constexpr std::string_view name = "sponge_layer";
+  double sigma(double x) const {
+    if (x <= x_start_m) return 0.0;
+    const double s = std::min(1.0, (x - x_start_m) / (x_end_m - x_start_m));
+    return sigma_max_per_s * s * s * (3.0 - 2.0 * s);
+  }
 };
 
 // Gravity as a body force per unit mass, -g in y.

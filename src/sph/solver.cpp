@@ -37,6 +37,7 @@ std::vector<std::string> PhysicsConfig::effect_names() const {
   if (gravity) n.emplace_back(Gravity::name);
   if (lennard_jones_wall) n.emplace_back(LennardJonesWall::name);
   if (energy) n.emplace_back(EnergyEquation::name);
+  if (sponge) n.emplace_back(SpongeLayer::name);
   return n;
 }
 
@@ -264,6 +265,18 @@ const Health& Solver::step(double dt_limit) {
     f.vx[i] += half * f.ax[i];
     f.vy[i] += half * f.ay[i];
     f.rho[i] += half * f.drho[i];
+  }
+  if (config_.sponge) {
+    const SpongeLayer& sp = *config_.sponge;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double sig = sp.sigma(f.x[i]);
+      if (sig > 0) {
+        const double damp = std::exp(-dt * sig);
+        f.vx[i] *= damp;
+        f.vy[i] *= damp;
+      }
+    }
   }
   if (damping_timescale_s_ > 0) {
     const double damp = std::exp(-dt / damping_timescale_s_);

@@ -40,6 +40,7 @@ struct PhysicsConfig {
   std::optional<ArtificialViscosity> artificial_viscosity;
   std::optional<LaminarViscosity> laminar_viscosity;   // exclusive with artificial_viscosity
   std::optional<DensityDiffusion> density_diffusion;
+  std::optional<SpongeLayer> sponge;
   std::optional<LennardJonesWall> lennard_jones_wall;
   bool energy = false;              // integrate the energy equation
   TimeStepControl time_step;

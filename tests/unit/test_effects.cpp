@@ -73,3 +73,40 @@ BOOST_AUTO_TEST_CASE(laminar_viscosity_gives_nu_laplacian) {
   }
   BOOST_TEST(checked > 50);
 }
+
+BOOST_AUTO_TEST_CASE(sponge_relaxes_velocity_only_in_its_zone) {
+  // A block in uniform motion feels no force; one step later only the particles in the
+  // sponge have slowed, each by exp(-dt sigma(x)).
+  const double dx = 0.02;
+  sph::FluidParticles f;
+  const int nx = 100, ny = 10;
+  f.resize(nx * ny, false);
+  f.mass = 1000.0 * dx * dx;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i * ny + j);
+      f.x[k] = (i + 0.5) * dx; f.y[k] = (j + 0.5) * dx;
+      f.vx[k] = 0.1; f.vy[k] = 0; f.rho[k] = 1000.0; f.id[k] = static_cast<std::uint32_t>(k);
+    }
+  sph::PhysicsConfig cfg;
+  cfg.kernel = sph::KernelType::CubicSpline;
+  cfg.spacing_m = dx;
+  cfg.smoothing_length_m = 1.2 * dx;
+  cfg.eos.c0 = 10.0;
+  cfg.sponge = sph::SpongeLayer{1.0, 2.0, 5.0};
+  cfg.domain = {-0.5, -0.5, 3.0, 1.0};
+  sph::Solver s(cfg, f, sph::WallParticles{}, {});
+  s.step();
+  const double dt = s.last_time_step().dt;
+  const auto& g = s.fluid();
+  int in_zone = 0;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const double expect = 0.1 * std::exp(-dt * cfg.sponge->sigma(g.x[k]));
+    BOOST_TEST(std::abs(g.vx[k] - expect) < 1e-12, "x " << g.x[k] << ": vx " << g.vx[k] << " vs " << expect);
+    in_zone += g.x[k] > 1.0;
+  }
+  BOOST_TEST(in_zone > 100);
+  BOOST_TEST(cfg.sponge->sigma(1.0) == 0.0);
+  BOOST_TEST(cfg.sponge->sigma(2.0) == 5.0);
+  BOOST_TEST(std::abs(cfg.sponge->sigma(1.5) - 2.5) < 1e-12);
+}
