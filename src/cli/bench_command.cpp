@@ -33,12 +33,12 @@ struct Measure { double steps_per_s, particle_steps_per_s, pairs_per_s, bytes_pe
 
 using Variant = std::function<void(flume::FlumeSpec&)>;
 
-Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}) {
+Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}, int repeats = 0) {
   flume::FlumeSpec spec = io::load_scene(a.scene, {"resolution.particles_per_depth=" + std::to_string(rows)});
   if (variant) variant(spec);
   omp_set_num_threads(threads);
   Measure best{0, 0, 0, 0, 0};
-  for (int r = 0; r < a.repeats; ++r) {
+  for (int r = 0; r < (repeats > 0 ? repeats : a.repeats); ++r) {
     flume::Flume fl(spec);  // a fresh start each time: same state, same work
     auto& s = fl.solver();
     for (int k = 0; k < 20; ++k) s.step();  // warm-up: caches, page faults, first sort
@@ -94,15 +94,25 @@ Action add_bench_command(CLI::App& app) {
         {"with energy equation", [](flume::FlumeSpec& s) { s.energy = true; }},
         {"without gravity", [](flume::FlumeSpec& s) { s.gravity = false; }},
         {"gaussian kernel instead of cubic spline", [](flume::FlumeSpec& s) { s.kernel = sph::KernelType::Gaussian; }},
+        {"wendland_c2 kernel instead of cubic spline", [](flume::FlumeSpec& s) { s.kernel = sph::KernelType::WendlandC2; }},
+        {"laminar instead of artificial viscosity", [](flume::FlumeSpec& s) { s.artificial_viscosity = false; s.laminar_viscosity = true; }},
+        {"with density diffusion (fourtakas)", [](flume::FlumeSpec& s) { s.density_diffusion = true; }},
+        {"with density diffusion (molteni_colagrossi)", [](flume::FlumeSpec& s) { s.density_diffusion = true; s.diffusion_variant = "molteni_colagrossi"; }},
+        {"with a sponge layer over the last 5 m", [](flume::FlumeSpec& s) { s.absorber = {"sponge", 5.0, 6.28}; }},
     };
     std::printf("\nCost of each optional effect (%d particles per depth, %d threads): time per step relative to the baseline\n", rows, th);
     out["effects"] = nlohmann::json::array();
-    double base = 0;
-    for (const auto& v : variants) {
-      const Measure m = measure(*a, rows, th, v.change);
-      const double t_step = 1.0 / m.steps_per_s;
-      if (base == 0) base = t_step;
-      std::printf("  %-42s %9.3f ms/step  %+6.1f %%\n", v.name, 1e3 * t_step, 100.0 * (t_step / base - 1.0));
+    // Repetitions interleaved across the variants (A B C ... A B C ...), the best of each kept,
+    // so a slow spell of the machine does not land on one variant alone.
+    std::vector<double> best(variants.size(), 0.0);
+    for (int r = 0; r < a->repeats; ++r)
+      for (std::size_t k = 0; k < variants.size(); ++k)
+        best[k] = std::max(best[k], measure(*a, rows, th, variants[k].change, 1).steps_per_s);
+    const double base = 1.0 / best[0];
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      const auto& v = variants[k];
+      const double t_step = 1.0 / best[k];
+      std::printf("  %-46s %9.3f ms/step  %+6.1f %%\n", v.name, 1e3 * t_step, 100.0 * (t_step / base - 1.0));
       out["effects"].push_back({{"variant", v.name}, {"ms_per_step", 1e3 * t_step}, {"relative_cost", t_step / base - 1.0}});
     }
     std::filesystem::create_directories(std::filesystem::path(a->json_out).parent_path());

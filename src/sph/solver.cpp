@@ -161,11 +161,28 @@ void Solver::compute_rates(const std::vector<double>& vx, const std::vector<doub
     in.diffusion = 2.0 * dd.delta * h * eos.c0;
     rho_h_.resize(n);
     const bool hydro = dd.variant == DensityDiffusion::Variant::Fourtakas;
-    const double g = config_.gravity ? config_.gravity->g : 0.0;
+    if (hydro && rho_h_table_.empty()) {
+      const double g = config_.gravity ? config_.gravity->g : 0.0;
+      const Box& box = config_.domain;
+      const double dy = 1e-3 * config_.spacing_m;
+      rho_h_y0_ = box.ymin;
+      rho_h_inv_dy_ = 1.0 / dy;
+      const std::size_t m = static_cast<std::size_t>((box.ymax - box.ymin) / dy) + 2;
+      rho_h_table_.resize(m);
+      for (std::size_t k = 0; k < m; ++k) {
+        const double depth = dd.still_level_m - (box.ymin + k * dy);
+        rho_h_table_[k] = eos.hydrostatic_density(std::max(depth, -0.5 * eos.B() / (eos.rho0 * g + 1e-300)), g);
+      }
+    }
+    const std::size_t last = rho_h_table_.size() >= 2 ? rho_h_table_.size() - 2 : 0;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      rho_h_[i] = hydro ? eos.hydrostatic_density(std::max(dd.still_level_m - f.y[i], -0.5 * eos.B() / (eos.rho0 * g + 1e-300)), g)
-                        : eos.rho0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!hydro) { rho_h_[i] = eos.rho0; continue; }
+      const double u = std::clamp((f.y[i] - rho_h_y0_) * rho_h_inv_dy_, 0.0, static_cast<double>(last));
+      const std::size_t k = static_cast<std::size_t>(u);
+      const double w = u - k;
+      rho_h_[i] = (1 - w) * rho_h_table_[k] + w * rho_h_table_[k + 1];
+    }
     in.rho_h = rho_h_.data();
   }
   auto passes = [&](const auto& W) {

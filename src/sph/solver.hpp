@@ -115,6 +115,11 @@ class Solver {
   NeighbourGrid fluid_grid_, wall_grid_;
   // Scratch (not state): predicted velocity and density, per-particle max |mu_ij|.
   std::vector<double> vx_pred_, vy_pred_, rho_pred_, mu_max_, rho_h_;
+  // The hydrostatic density profile of the Fourtakas diffusion, tabulated once over the domain's
+  // height (spacing 1e-3 dx, linear interpolation: relative error below 1e-12), so a step does
+  // not pay a pow() per particle.
+  std::vector<double> rho_h_table_;
+  double rho_h_y0_ = 0, rho_h_inv_dy_ = 0;
   std::vector<std::uint32_t> perm_;
   std::vector<double> scratch_;
   double time_ = 0;
