@@ -1,0 +1,97 @@
+// The flume builder places what the scene says: the lattice count, no water inside an
+// obstacle or under the bed, every water particle at least 0.75 dx from the walls, walls
+// half a spacing outside the solid surface, the paddle following X(t) and a trajectory CSV.
+#define BOOST_TEST_MODULE flume_builder
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "flume/flume.hpp"
+#include "flume/piston.hpp"
+#include "io/scene.hpp"
+
+BOOST_AUTO_TEST_CASE(demo_lattice_count) {
+  const auto spec = io::load_scene(std::string(SPHFLUME_SOURCE_DIR) + "/scenes/demo.toml");
+  const flume::Flume fl(spec);
+  // 10 staggered rows over 40 m at dx = 0.08: 5 rows of 500 and 5 shifted rows of 499.
+  BOOST_TEST(fl.fluid_count() == 4995u);
+  BOOST_TEST(std::abs(spec.spacing_m - 0.08) < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(slope_and_obstacle) {
+  const auto spec = io::parse_scene(R"(
+[scene]
+name = "geometry"
+duration_s = 1.0
+settle_s = 0
+[fluid]
+depth_m = 0.4
+[resolution]
+particles_per_depth = 16
+[tank]
+length_m = 8.0
+bed_m = [[0.0, 0.0], [5.0, 0.0], [8.0, 0.25]]
+[[obstacle]]
+x_m = 2.5
+width_m = 0.4
+height_m = 0.2
+[[obstacle]]
+polygon_m = [[4.0, 0.0], [4.6, 0.0], [4.3, 0.15]]
+)", "geometry.toml");
+  const flume::Flume fl(spec);
+  const auto& f = fl.solver().fluid();
+  const auto& w = fl.solver().walls();
+  const double dx = spec.spacing_m;
+  double min_gap = 1e9;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    BOOST_TEST(f.y[i] > fl.bed_y(f.x[i]), "water under the bed at x = " << f.x[i]);
+    for (const auto& o : spec.obstacles)
+      BOOST_TEST(!flume::point_in_polygon(o.polygon, f.x[i], f.y[i]), "water inside " << o.name << " at " << f.x[i]);
+    for (std::size_t k = 0; k < w.size(); ++k) min_gap = std::min(min_gap, std::hypot(f.x[i] - w.x[k], f.y[i] - w.y[k]));
+  }
+  BOOST_TEST(min_gap >= 0.75 * dx - 1e-12, "closest water-wall distance " << min_gap / dx << " dx");
+  BOOST_TEST(fl.wall_penetrations() == 0);
+  // The bed's wall particles sit half a spacing below the surface, at x = 6.5 on the slope.
+  bool found = false;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (std::abs(w.x[k] - 6.5) < 0.5 * dx && std::abs(w.y[k] - (fl.bed_y(w.x[k]) - 0.5 * dx)) < 1e-9) found = true;
+  BOOST_TEST(found);
+}
+
+BOOST_AUTO_TEST_CASE(piston_motion_and_trajectory) {
+  flume::WavemakerSpec s;
+  s.type = flume::WavemakerSpec::Type::Piston;
+  s.period_s = 2.0;
+  s.stroke_m = 0.1;
+  s.ramp_periods = 2;
+  const flume::PistonMotion m(s);
+  const double w = std::numbers::pi;
+  BOOST_TEST(m(0.0).dx == 0.0);
+  BOOST_TEST(m(0.0).vx == 0.0);
+  for (double t : {4.0, 5.3, 7.77}) {  // after the ramp: X = S/2 sin(wt)
+    BOOST_TEST(std::abs(m(t).dx - 0.05 * std::sin(w * t)) < 1e-15);
+    BOOST_TEST(std::abs(m(t).vx - 0.05 * w * std::cos(w * t)) < 1e-14);
+  }
+  const double e = 1e-6;  // during the ramp the velocity is the derivative of the displacement
+  BOOST_TEST(std::abs((m(1.3 + e).dx - m(1.3 - e).dx) / (2 * e) - m(1.3).vx) < 1e-8);
+
+  // A trajectory CSV is interpolated linearly, held at its ends.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sphflume_traj_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "paddle.csv") << "t,x\n0,0\n1,0.02\n2,-0.01\n";
+  std::ofstream(dir / "s.toml") << "[scene]\nname = \"t\"\nduration_s = 1\n[fluid]\ndepth_m = 0.5\n[resolution]\n"
+                                   "particles_per_depth = 8\n[tank]\nlength_m = 3\n[wavemaker]\ntype = \"piston\"\n"
+                                   "trajectory_csv = \"paddle.csv\"\n";
+  const auto spec = io::load_scene((dir / "s.toml").string());
+  const flume::PistonMotion tm(spec.wavemaker);
+  BOOST_TEST(std::abs(tm(0.5).dx - 0.01) < 1e-15);
+  BOOST_TEST(std::abs(tm(1.5).dx - 0.005) < 1e-15);
+  BOOST_TEST(std::abs(tm(1.5).vx + 0.03) < 1e-15);
+  BOOST_TEST(tm(5.0).dx == -0.01);
+  BOOST_TEST(tm(5.0).vx == 0.0);
+  fs::remove_all(dir);
+}
