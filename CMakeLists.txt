@@ -40,6 +40,9 @@ add_library(sphflume_core STATIC
   src/io/vtu_writer.cpp
   src/io/plots.cpp
   src/io/csv.cpp
+  src/studies/study.cpp
+  src/studies/registry.cpp
+  src/studies/wave_decay.cpp
 )
 target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl
@@ -53,6 +56,7 @@ add_executable(sphflume
   src/cli/theory_command.cpp
   src/cli/bench_command.cpp
   src/cli/reflect_command.cpp
+  src/cli/study_command.cpp
 )
 target_link_libraries(sphflume PRIVATE sphflume_core CLI11::CLI11)
 

@@ -4,7 +4,7 @@ BUILD   ?= build
 OUT     ?= out
 JOBS    ?= $(shell nproc)
 SPHFLUME = $(BUILD)/sphflume
-STUDIES  = $(patsubst studies/%/,%,$(sort $(dir $(wildcard studies/*/study.mk))))
+STUDIES  = $(patsubst studies/%/,%,$(sort $(dir $(wildcard studies/*/base.toml))))
 
 .PHONY: all deps build demo test bench report studies clean help $(addprefix study-,$(STUDIES))
 
@@ -47,11 +47,11 @@ report: build
 	@echo "written $(OUT)/report/report.pdf"
 
 studies: $(addprefix study-,$(STUDIES))
-	@$(if $(STUDIES),true,echo "no studies yet: they arrive with issues 4-7")
 
-# Each study folder has a study.mk defining how to run it (see studies/README.md).
+# A study's exit code 4 means it ran and some metric misses its tolerance: its verdict.json
+# says which; that is a result, not a failure of make.
 $(addprefix study-,$(STUDIES)): study-%: build
-	$(MAKE) -f studies/$*/study.mk SPHFLUME=$(SPHFLUME) OUT=$(OUT)/studies/$* run
+	@$(SPHFLUME) study $* --out $(OUT)/studies/$*; rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
 
 clean:
 	rm -rf $(BUILD) $(OUT)

@@ -17,5 +17,6 @@ Action add_run_command(CLI::App& app);
 Action add_theory_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_reflect_command(CLI::App& app);
+Action add_study_command(CLI::App& app);
 
 }  // namespace cli

@@ -1,0 +1,45 @@
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "studies/study.hpp"
+
+namespace cli {
+
+namespace {
+struct StudyArgs {
+  std::string name, out;
+  bool quick = false, list = false;
+  int jobs = 2;
+};
+}  // namespace
+
+Action add_study_command(CLI::App& app) {
+  auto a = std::make_shared<StudyArgs>();
+  CLI::App* s = app.add_subcommand("study", "Run a study of the thesis (a sweep of scenes, its analysis, figures, "
+                                            "verdict.json and section.tex in --out); exit 0 all metrics pass, 4 some miss");
+  s->add_option("name", a->name, "Study name (see --list)");
+  s->add_option("--out", a->out, "Output directory (default out/studies/NAME)");
+  s->add_flag("--quick", a->quick, "The shortened form (fewer wavelengths, coarser) used by make test");
+  s->add_option("--jobs", a->jobs, "Runs in parallel, one thread each (default 2)")->check(CLI::Range(1, 64));
+  s->add_flag("--list", a->list, "List the studies");
+  return [a]() -> int {
+    const auto& reg = studies::registry();
+    if (a->list || a->name.empty()) {
+      for (const auto& [name, fn] : reg) std::cout << name << "\n";
+      return a->list ? exit_ok : exit_bad_input;
+    }
+    const auto it = reg.find(a->name);
+    if (it == reg.end()) {
+      std::cerr << "sphflume study: no study named '" << a->name << "' (sphflume study --list)\n";
+      return exit_bad_input;
+    }
+    const std::string out = a->out.empty() ? "out/studies/" + a->name : a->out;
+    std::filesystem::create_directories(out);
+    const studies::Verdict v = it->second(out, a->quick, a->jobs);
+    return studies::write_verdict(out, v);
+  };
+}
+
+}  // namespace cli

@@ -1,0 +1,65 @@
+// What every study shares: a sweep of scenes run in-process (independent runs in parallel,
+// one thread each), the verdict (metrics with reference, tolerance and pass, findings, the
+// wall time it cost) and the files of the study anatomy (DESIGN.md): verdict.json, CSV,
+// figures, section.tex, all under out/studies/<name>/.
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "flume/flume_spec.hpp"
+#include "flume/simulation.hpp"
+
+namespace studies {
+
+struct Metric {
+  std::string name;
+  double value;
+  std::string reference;  // what it is compared with
+  double tolerance;       // the bound it must meet (see `kind`)
+  bool pass;
+  std::string unit;
+};
+
+struct Verdict {
+  std::string study;
+  double wall_time_s = 0;
+  double particle_steps = 0;
+  std::vector<Metric> metrics;
+  std::vector<std::string> findings;
+  bool quick = false;
+  nlohmann::json to_json() const;
+};
+
+// One run of a sweep: a label and the --set overrides applied to the base scene.
+struct Case {
+  std::string label;
+  std::vector<std::string> overrides;
+};
+
+struct CaseResult {
+  Case c;
+  flume::FlumeSpec spec;
+  flume::RunResult run;
+  std::vector<double> t;                 // gauge times
+  std::vector<std::vector<double>> eta;  // per gauge
+  std::size_t particles = 0;             // fluid + wall
+  double particle_steps = 0;
+};
+
+// Runs every case of the sweep on `jobs` concurrent runs (each single-threaded when jobs > 1),
+// printing one line per finished run. A run that goes unstable is returned with its health.
+std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases, int jobs);
+
+// A study is a function of (output directory, quick?) -> verdict; it writes its own files.
+using StudyFn = std::function<Verdict(const std::string& out_dir, bool quick, int jobs)>;
+const std::map<std::string, StudyFn>& registry();
+
+// Writes verdict.json (atomically) and returns the process exit code: 0 when every metric
+// passes, 4 when some miss (the study ran; its verdict says what missed).
+int write_verdict(const std::string& out_dir, const Verdict& v);
+
+}  // namespace studies

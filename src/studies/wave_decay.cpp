@@ -1,0 +1,224 @@
+// The wave-decay study (issue 4): how fast regular waves lose height along a long flat
+// flume, for the thesis preset and candidate modern configurations, at three resolutions;
+// what each costs. Base scenes: studies/wave-decay/base.toml (13 L, gauges 1L..10L) and
+// quick.toml (7 L, gauges 1L..4L, coarser) for CI-sized runs.
+#include <gnuplot-iostream.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include "flume/wave_heights.hpp"
+#include "io/outputs.hpp"
+#include "studies/study.hpp"
+#include "waves/dispersion.hpp"
+#include "waves/harmonics.hpp"
+
+namespace studies {
+namespace {
+
+struct Config { std::string label; std::vector<std::string> sets; };
+
+const std::vector<Config> configs{
+    {"thesis preset", {}},
+    {"candidate: Wendland C2 h=1.6dx, alpha 0.01, Fourtakas delta 0.1",
+     {"physics.kernel=wendland_c2", "resolution.smoothing_ratio=1.6",
+      "physics.effects=[\"artificial_viscosity\",\"density_diffusion\",\"gravity\",\"lennard_jones_wall\"]",
+      "physics.artificial_viscosity.alpha=0.01"}},
+};
+
+struct Decay {
+  std::vector<double> x, H, phase;
+  double decay_per_L = 0, H1_ratio = 0, celerity_error = 0;
+  bool ok = false;
+};
+
+Decay analyse(const CaseResult& r) {
+  Decay d;
+  if (!r.run.health.ok) return d;
+  const auto w = waves::dispersion(r.spec.depth_m, r.spec.wavemaker.period_s, r.spec.g_mps2);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, sp = 0, sxp = 0;
+  std::size_t n = 0;
+  double prev_phase = 0;
+  for (std::size_t k = 0; k < r.spec.gauges.size(); ++k) {
+    const auto h = flume::steady_wave_height(r.spec, k, r.t, r.eta[k]);
+    if (!h || h->periods < 2) continue;
+    const auto an = waves::harmonic_analysis(r.t, r.eta[k], r.spec.wavemaker.period_s, h->t_from_s, h->t_to_s, 3);
+    // Unwrap the phase along x: it grows by about k dx from gauge to gauge.
+    double ph = an.phase[0];
+    if (n > 0) {
+      const double expect = prev_phase + w.k * (h->x_m - d.x.back());
+      ph += 2 * std::numbers::pi * std::round((expect - ph) / (2 * std::numbers::pi));
+    }
+    prev_phase = ph;
+    d.x.push_back(h->x_m);
+    d.H.push_back(h->height_m);
+    d.phase.push_back(ph);
+    if (std::abs(h->x_m - w.wavelength_m) < 1e-6 * w.wavelength_m + 1e-9) d.H1_ratio = h->ratio;
+    sx += h->x_m; sy += std::log(h->height_m); sxx += h->x_m * h->x_m; sxy += h->x_m * std::log(h->height_m);
+    sp += ph; sxp += h->x_m * ph;
+    ++n;
+  }
+  if (n < 3) return d;
+  const double den = n * sxx - sx * sx;
+  const double kappa = -(n * sxy - sx * sy) / den;          // ln H = ln H0 - kappa x
+  const double k_sph = (n * sxp - sx * sp) / den;           // phase = k x + const
+  d.decay_per_L = 100.0 * (1.0 - std::exp(-kappa * w.wavelength_m));
+  d.celerity_error = 100.0 * (w.k / k_sph - 1.0);
+  d.ok = true;
+  return d;
+}
+
+// Colour families per configuration (blues: thesis; reds: candidate), darker = finer.
+std::string colour(std::size_t config, std::size_t resolution, std::size_t resolutions) {
+  static const char* family[2][3] = {{"#9fc3ff", "#4f8fef", "#1f4f9f"}, {"#ffb090", "#f07040", "#b03000"}};
+  const std::size_t r = resolutions <= 1 ? 2 : resolution * 2 / (resolutions - 1);
+  return family[config % 2][std::min<std::size_t>(r, 2)];
+}
+
+void plot(const std::string& dir, const std::vector<CaseResult>& res, const std::vector<Decay>& dec, double L, double HB,
+          std::size_t resolutions) {
+  auto colours_of = [&](std::size_t k) { return colour(k / resolutions, k % resolutions, resolutions); };
+  for (const char* ext : {"png", "pdf"}) {
+    {
+      Gnuplot gp;
+      gp << (std::string(ext) == "png" ? "set terminal pngcairo size 1200,700 font 'Sans,11'\n"
+                                       : "set terminal pdfcairo size 8in,4.7in font 'Sans,10'\n");
+      gp << "set output '" << dir << "/amplitude." << ext << "'\n";
+      gp << "set title 'Wave height along the flume (first harmonic over the steady window)'\n";
+      gp << "set xlabel 'x / L'\nset ylabel 'H / H_{Biesel}'\nset grid\nset key bottom left\nset yrange [0:1.2]\n";
+      gp << "plot 1 with lines dt 2 lc rgb '#808080' title 'Biesel'";
+      for (std::size_t k = 0; k < res.size(); ++k)
+        if (dec[k].ok) gp << ", '-' with linespoints lw 2 pt 7 ps 0.6 lc rgb '" << colours_of(k) << "' title '" << res[k].c.label << "'";
+      gp << "\n";
+      for (std::size_t k = 0; k < res.size(); ++k) {
+        if (!dec[k].ok) continue;
+        std::vector<std::pair<double, double>> pts;
+        for (std::size_t g = 0; g < dec[k].x.size(); ++g) pts.emplace_back(dec[k].x[g] / L, dec[k].H[g] / HB);
+        gp.send1d(pts);
+      }
+    }
+    {
+      Gnuplot gp;
+      gp << (std::string(ext) == "png" ? "set terminal pngcairo size 1000,650 font 'Sans,11'\n"
+                                       : "set terminal pdfcairo size 7in,4.5in font 'Sans,10'\n");
+      gp << "set output '" << dir << "/decay_cost." << ext << "'\n";
+      gp << "set title 'Decay per wavelength against the wall time of the run (2 cores)'\n";
+      gp << "set xlabel 'wall time [s]'\nset ylabel 'decay [% per wavelength]'\nset logscale x\nset grid\nset key top right\n";
+      gp << "plot 1 with lines dt 2 lc rgb '#808080' title 'goal: 1 % per wavelength'";
+      for (std::size_t k = 0; k < res.size(); ++k)
+        if (dec[k].ok) gp << ", '-' with points pt 7 ps 1.5 lc rgb '" << colours_of(k) << "' title '" << res[k].c.label << "'";
+      gp << "\n";
+      for (std::size_t k = 0; k < res.size(); ++k)
+        if (dec[k].ok) gp.send1d(std::vector<std::pair<double, double>>{{res[k].run.wall_time_s, dec[k].decay_per_L}});
+    }
+  }
+}
+
+}  // namespace
+
+Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string base = quick ? "studies/wave-decay/quick.toml" : "studies/wave-decay/base.toml";
+  const std::vector<int> rows = quick ? std::vector<int>{8, 12} : std::vector<int>{10, 14, 20};
+  std::vector<Case> cases;
+  for (const Config& c : configs)
+    for (int n : rows) {
+      Case k{c.label + ", " + std::to_string(n) + " per depth", c.sets};
+      k.overrides.push_back("resolution.particles_per_depth=" + std::to_string(n));
+      cases.push_back(k);
+    }
+  const auto res = run_sweep(base, cases, jobs);
+  std::vector<Decay> dec;
+  for (const auto& r : res) dec.push_back(analyse(r));
+  const auto& spec = res.front().spec;
+  const auto w = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2);
+  const double HB = *spec.wavemaker.height_m;
+
+  Verdict v;
+  v.study = "wave-decay";
+  v.quick = quick;
+  io::AtomicTextFile csv(dir + "/heights.csv");
+  csv.out() << "case,particles_per_depth,x_m,x_over_L,H_m,H_over_biesel\n";
+  io::AtomicTextFile sum(dir + "/summary.csv");
+  sum.out() << "case,status,particles,steps,wall_time_s,decay_percent_per_L,H1_over_biesel,celerity_error_percent\n";
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const auto& r = res[k];
+    const auto& d = dec[k];
+    v.particle_steps += r.particle_steps;
+    for (std::size_t g = 0; g < d.x.size(); ++g)
+      csv.out() << '"' << r.c.label << "\"," << r.spec.depth_m / r.spec.spacing_m << "," << d.x[g] << ","
+                << d.x[g] / w.wavelength_m << "," << d.H[g] << "," << d.H[g] / HB << "\n";
+    sum.out() << '"' << r.c.label << "\"," << (r.run.health.ok ? "ok" : "unstable") << "," << r.particles << ","
+              << r.run.steps << "," << r.run.wall_time_s << "," << d.decay_per_L << "," << d.H1_ratio << ","
+              << d.celerity_error << "\n";
+    if (!r.run.health.ok) {
+      v.metrics.push_back({"stable: " + r.c.label, 0, "the run finishes (" + r.run.health.detail + ")", 1, false, ""});
+      continue;
+    }
+    v.metrics.push_back({"decay per wavelength, " + r.c.label, d.decay_per_L, "goal of issue 4: at most 1 % per wavelength",
+                         1.0, d.ok && d.decay_per_L <= 1.0, "%/L"});
+    v.metrics.push_back({"height at 1L / Biesel - 1, " + r.c.label, 100 * (d.H1_ratio - 1),
+                         "Biesel piston transfer function", 5.0, d.ok && std::abs(d.H1_ratio - 1) <= 0.05, "%"});
+    v.metrics.push_back({"celerity error, " + r.c.label, d.celerity_error, "linear dispersion relation", 2.0,
+                         d.ok && std::abs(d.celerity_error) <= 2.0, "%"});
+  }
+  csv.commit();
+  sum.commit();
+  plot(dir, res, dec, w.wavelength_m, HB, rows.size());
+
+  // Findings: the cheapest run of each configuration that meets the goal, or the best it got.
+  for (const Config& c : configs) {
+    double best = 1e9, cost = 0;
+    std::string which;
+    for (std::size_t k = 0; k < res.size(); ++k)
+      if (res[k].c.label.rfind(c.label, 0) == 0 && dec[k].ok && dec[k].decay_per_L < best) {
+        best = dec[k].decay_per_L;
+        cost = res[k].run.wall_time_s;
+        which = res[k].c.label;
+      }
+    std::ostringstream f;
+    f.precision(3);
+    if (which.empty()) f << c.label << ": no run could be analysed";
+    else f << c.label << ": best decay " << best << " % per wavelength (" << which << ", " << cost << " s)"
+           << (best <= 1.0 ? ", meeting the 1 % goal" : ", short of the 1 % goal");
+    v.findings.push_back(f.str());
+  }
+
+  // The report's section.
+  std::ostringstream tex;
+  tex.precision(3);
+  tex << "% generated by sphflume study wave-decay; do not edit\n\\section{Wave decay along the flume"
+      << (quick ? " (quick form)" : "") << "}\n\\label{sec:wave-decay}\n"
+      << "Regular waves with $kh = " << w.kh << "$, $H = " << HB << "$~m ($H/L = " << HB / w.wavelength_m
+      << "$) travel along a flat flume with a sponge at its end; the first-harmonic height is measured every "
+         "half wavelength over the steady part of the record and fitted as $H_0 e^{-\\kappa x}$. "
+      << (quick ? "This is the quick form (7 wavelengths, gauges up to 4$L$, coarse); \\texttt{make study-wave-decay} "
+                  "runs the full one.\n"
+                : "\n")
+      << "\\begin{table}[h]\\centering\\small\n\\begin{tabular}{lrrrr}\\toprule\n"
+         "case & decay [\\%/$L$] & $H(L)/H_B$ & celerity err.\\ [\\%] & wall time [s] \\\\\\midrule\n";
+  for (std::size_t k = 0; k < res.size(); ++k)
+    tex << res[k].c.label << " & " << dec[k].decay_per_L << " & " << dec[k].H1_ratio << " & " << dec[k].celerity_error
+        << " & " << res[k].run.wall_time_s << " \\\\\n";
+  tex << "\\bottomrule\\end{tabular}\n\\caption{Wave decay, height at one wavelength and celerity error for each "
+         "configuration and resolution (particles per depth).}\n\\end{table}\n"
+      << "\\begin{figure}[h]\\centering\\includegraphics[width=0.85\\textwidth]{studies/wave-decay/amplitude.pdf}\n"
+         "\\caption{Wave height along the flume against Biesel's.}\\end{figure}\n"
+      << "\\begin{figure}[h]\\centering\\includegraphics[width=0.7\\textwidth]{studies/wave-decay/decay_cost.pdf}\n"
+         "\\caption{What accuracy costs: decay per wavelength against wall time.}\\end{figure}\n"
+      << "\\begin{itemize}\n";
+  for (const auto& f : v.findings) {
+    std::string e;
+    for (char ch : f) e += (ch == '%' ? std::string("\\%") : std::string(1, ch));
+    tex << "\\item " << e << "\n";
+  }
+  tex << "\\end{itemize}\n";
+  io::write_text_atomically(dir + "/section.tex", tex.str());
+  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+}  // namespace studies
