@@ -14,13 +14,17 @@
 namespace io {
 namespace {
 
-struct Terminal { const char* ext; const char* set; };
-const Terminal terminals[] = {
-    {"png", "set terminal pngcairo size 1400,900 font 'Sans,11'"},
-    {"pdf", "set terminal pdfcairo size 10in,6.4in font 'Sans,10'"},
-};
+const char* const extensions[] = {"png", "pdf"};
 
 }  // namespace
+
+std::string figure_output(const std::string& stem, const std::string& ext, int w, int h) {
+  std::ostringstream o;
+  if (ext == "png") o << "set terminal pngcairo size " << w << "," << h << " font 'Sans,11'\n";
+  else o << "set terminal pdfcairo size " << w / 150.0 << "in," << h / 150.0 << "in font 'Sans,10'\n";
+  o << "set output '" << stem << "." << ext << "'\n";
+  return o.str();
+}
 
 double linear_theory_elevation(const flume::FlumeSpec& spec, double x, double t) {
   const auto& wm = spec.wavemaker;
@@ -36,12 +40,12 @@ double linear_theory_elevation(const flume::FlumeSpec& spec, double x, double t)
 
 void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std::vector<double>& t,
                  const std::vector<std::vector<double>>& eta) {
-  const bool theory = spec.wavemaker.type == flume::WavemakerSpec::Type::Piston &&
-                      spec.wavemaker.trajectory_csv.empty();
-  for (const Terminal& term : terminals) {
+  // The flat-bed linear wave is a fair comparison only in a flat flume without obstacles.
+  const bool theory = spec.wavemaker.type == flume::WavemakerSpec::Type::Piston && spec.wavemaker.trajectory_csv.empty() &&
+                      spec.bed.empty() && spec.obstacles.empty();
+  for (const char* ext : extensions) {
     Gnuplot gp;
-    gp << term.set << "\n";
-    gp << "set output '" << dir << "/gauges." << term.ext << "'\n";
+    gp << figure_output(dir + "/gauges", ext, 1400, 900);
     gp << "set multiplot layout " << std::max<std::size_t>(1, eta.size()) << ",1 title '"
        << spec.name << ": free-surface elevation at the gauges'\n";
     gp << "set grid\nset key top left\nset ylabel 'eta [m]'\n";
@@ -96,11 +100,9 @@ void plot_snapshot(const std::string& dir, const flume::Flume& fl) {
   // Three stacked panels at true aspect ratio, so arrows point the way the water moves.
   const int panels = (x1 - x0) > 6.0 * spec.depth_m ? 3 : 1;
   const double span = (x1 - x0) / panels;
-  for (const Terminal& term : terminals) {
+  for (const char* ext : extensions) {
     Gnuplot gp;
-    gp << (term.ext == std::string("png") ? "set terminal pngcairo size 1400,1050 font 'Sans,11'"
-                                          : "set terminal pdfcairo size 10in,7.5in font 'Sans,10'") << "\n";
-    gp << "set output '" << dir << "/snapshot." << term.ext << "'\n";
+    gp << figure_output(dir + "/snapshot", ext, 1400, 1050);
     std::ostringstream title;
     title.precision(4);
     title << spec.name << " at t = " << fl.solver().time() << " s: particles coloured by speed, velocity vectors (longest = "
@@ -127,10 +129,9 @@ void plot_snapshot(const std::string& dir, const flume::Flume& fl) {
 void plot_obstacle_curves(const std::string& dir, const std::vector<std::string>& labels,
                           const std::vector<std::vector<std::tuple<double, double, double>>>& series) {
   const char* colours[] = {"#1f5fbf", "#d04010", "#2a9d40", "#8a3fb0", "#a07010"};
-  for (const Terminal& term : terminals) {
+  for (const char* ext : extensions) {
     Gnuplot gp;
-    gp << term.set << "\n";
-    gp << "set output '" << dir << "/obstacle_curves." << term.ext << "'\n";
+    gp << figure_output(dir + "/obstacle_curves", ext, 1400, 900);
     gp << "set multiplot layout 2,1 title 'Submerged impermeable rectangle, linear theory (Mei \\& Black 1969 matching)'\n";
     gp << "set grid\nset xrange [0:3]\n";
     for (int panel = 0; panel < 2; ++panel) {

@@ -9,6 +9,10 @@
 
 namespace io {
 
+// gnuplot commands that open a figure file <stem>.<ext> ("png": pngcairo at width x height
+// pixels; "pdf": pdfcairo at the same aspect, 150 pixels to the inch).
+std::string figure_output(const std::string& stem, const std::string& ext, int width_px, int height_px);
+
 // Linear-theory elevation at a gauge (Airy wave of Biesel height for the piston's stroke,
 // eta = H/2 cos(k x - omega t), switched on by the paddle's ramp delayed by x / c_g).
 double linear_theory_elevation(const flume::FlumeSpec& spec, double x_m, double t_s);

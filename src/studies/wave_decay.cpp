@@ -12,6 +12,7 @@
 
 #include "flume/wave_heights.hpp"
 #include "io/outputs.hpp"
+#include "io/plots.hpp"
 #include "studies/study.hpp"
 #include "waves/dispersion.hpp"
 #include "waves/harmonics.hpp"
@@ -84,9 +85,7 @@ void plot(const std::string& dir, const std::vector<CaseResult>& res, const std:
   for (const char* ext : {"png", "pdf"}) {
     {
       Gnuplot gp;
-      gp << (std::string(ext) == "png" ? "set terminal pngcairo size 1200,700 font 'Sans,11'\n"
-                                       : "set terminal pdfcairo size 8in,4.7in font 'Sans,10'\n");
-      gp << "set output '" << dir << "/amplitude." << ext << "'\n";
+      gp << io::figure_output(dir + "/amplitude", ext, 1200, 700);
       gp << "set title 'Wave height along the flume (first harmonic over the steady window)'\n";
       gp << "set xlabel 'x / L'\nset ylabel 'H / H_{Biesel}'\nset grid\nset key bottom left\nset yrange [0:1.2]\n";
       gp << "plot 1 with lines dt 2 lc rgb '#808080' title 'Biesel'";
@@ -102,9 +101,7 @@ void plot(const std::string& dir, const std::vector<CaseResult>& res, const std:
     }
     {
       Gnuplot gp;
-      gp << (std::string(ext) == "png" ? "set terminal pngcairo size 1000,650 font 'Sans,11'\n"
-                                       : "set terminal pdfcairo size 7in,4.5in font 'Sans,10'\n");
-      gp << "set output '" << dir << "/decay_cost." << ext << "'\n";
+      gp << io::figure_output(dir + "/decay_cost", ext, 1000, 650);
       gp << "set title 'Decay per wavelength against the wall time of the run (2 cores)'\n";
       gp << "set xlabel 'wall time [s]'\nset ylabel 'decay [% per wavelength]'\nset logscale x\nset grid\nset key top right\n";
       gp << "plot 1 with lines dt 2 lc rgb '#808080' title 'goal: 1 % per wavelength'";
