@@ -1,0 +1,95 @@
+// Results do not depend on the number of threads: the same scene on 1 and 2 threads gives
+// bit-identical gauges and final particle state (the pair loop is a gather in a fixed order,
+// every reduction is order-free). Every optional effect that exists is switched on.
+#define BOOST_TEST_MODULE determinism
+#include <omp.h>
+
+#include <boost/test/unit_test.hpp>
+#include <cstring>
+
+#include "flume/simulation.hpp"
+#include "io/scene.hpp"
+
+namespace {
+const char* scene = R"(
+[scene]
+name = "determinism"
+duration_s = 1.5
+settle_s = 0.3
+[fluid]
+depth_m = 0.4
+[resolution]
+particles_per_depth = 10
+[tank]
+length_m = 4.0
+[wavemaker]
+type = "piston"
+period_s = 1.2
+stroke_m = 0.06
+ramp_periods = 1
+[absorber]
+type = "sponge"
+length_m = 1.0
+[[obstacle]]
+x_m = 2.0
+width_m = 0.4
+height_m = 0.15
+[[gauge]]
+name = "a"
+x = 1.0
+[[gauge]]
+name = "b"
+x = 3.0
+[physics]
+kernel = "wendland_c2"
+effects = ["artificial_viscosity", "density_diffusion", "gravity", "lennard_jones_wall", "energy"]
+[output]
+frame_interval_s = 0
+)";
+
+struct Record : flume::RunObserver {
+  std::vector<double> eta;
+  void on_gauges(const flume::Flume& f) override {
+    for (double e : f.gauge_elevations()) eta.push_back(e);
+  }
+};
+
+struct Outcome {
+  std::vector<double> eta, x, y, vx, vy, rho, e;
+  long steps;
+};
+
+Outcome run_with(int threads) {
+  omp_set_num_threads(threads);
+  const auto spec = io::parse_scene(scene, "determinism.toml");
+  flume::Flume fl(spec);
+  Record rec;
+  const auto res = flume::run(fl, flume::schedule_of(spec), rec);
+  BOOST_REQUIRE(res.health.ok);
+  const auto& f = fl.solver().fluid();
+  Outcome o{rec.eta, {}, {}, {}, {}, {}, {}, res.steps};
+  o.x.resize(f.size()); o.y.resize(f.size()); o.vx.resize(f.size()); o.vy.resize(f.size());
+  o.rho.resize(f.size()); o.e.resize(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {  // by particle id, whatever the cell order
+    const auto k = f.id[i];
+    o.x[k] = f.x[i]; o.y[k] = f.y[i]; o.vx[k] = f.vx[i]; o.vy[k] = f.vy[i]; o.rho[k] = f.rho[i]; o.e[k] = f.e[i];
+  }
+  return o;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(one_and_two_threads_agree_bit_for_bit) {
+  const Outcome a = run_with(1), b = run_with(2);
+  BOOST_TEST(a.steps == b.steps);
+  BOOST_TEST(same_bits(a.eta, b.eta));
+  BOOST_TEST(same_bits(a.x, b.x));
+  BOOST_TEST(same_bits(a.y, b.y));
+  BOOST_TEST(same_bits(a.vx, b.vx));
+  BOOST_TEST(same_bits(a.vy, b.vy));
+  BOOST_TEST(same_bits(a.rho, b.rho));
+  BOOST_TEST(same_bits(a.e, b.e));
+}
