@@ -98,6 +98,7 @@ Action add_bench_command(CLI::App& app) {
         {"laminar instead of artificial viscosity", [](flume::FlumeSpec& s) { s.artificial_viscosity = false; s.laminar_viscosity = true; }},
         {"with density diffusion (fourtakas)", [](flume::FlumeSpec& s) { s.density_diffusion = true; }},
         {"with density diffusion (molteni_colagrossi)", [](flume::FlumeSpec& s) { s.density_diffusion = true; s.diffusion_variant = "molteni_colagrossi"; }},
+        {"symplectic integrator instead of leap-frog", [](flume::FlumeSpec& s) { s.integrator = "symplectic"; }},
         {"with a sponge layer over the last 5 m", [](flume::FlumeSpec& s) { s.absorber = {"sponge", 5.0, 6.28}; }},
     };
     std::printf("\nCost of each optional effect (%d particles per depth, %d threads): time per step relative to the baseline\n", rows, th);

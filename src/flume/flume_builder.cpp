@@ -168,6 +168,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   if (spec_.absorber.type == "sponge")
     cfg.sponge = sph::SpongeLayer{L - spec_.absorber.length_m, L, spec_.absorber.strength_per_s};
   cfg.time_step = spec_.time_step;
+  cfg.integrator = spec_.integrator == "symplectic" ? sph::Integrator::Symplectic : sph::Integrator::LeapFrog;
   cfg.max_density_deviation = spec_.max_density_deviation;
   double ymin = 0;
   for (const Point& p : bed_line) ymin = std::min(ymin, p.y);

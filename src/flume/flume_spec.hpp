@@ -92,6 +92,7 @@ struct FlumeSpec {
   double mach_factor = 10.0;       // c0 = mach_factor x max(sqrt(g d), paddle speed)
   std::optional<double> sound_speed_mps;  // overrides the rule above
   sph::TimeStepControl time_step;
+  std::string integrator = "leap_frog";  // or "symplectic"
   double max_density_deviation = 0.2;
   std::string preset = "thesis";
   OutputSpec output;

@@ -495,6 +495,7 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
       r->finish();
     }
     if (effect_table("energy")) ph.fail("energy", "the energy effect takes no parameters");
+    s.integrator = ph.string("integrator", s.integrator, {"leap_frog", "symplectic"});
     s.mach_factor = ph.number("mach_factor", 10.0, 1.0, 1000.0);
     s.sound_speed_mps = ph.optional_number("sound_speed_mps", 0, inf, true);
     s.max_density_deviation = ph.number("max_density_deviation", 0.2, 0, 1, true);

@@ -38,6 +38,7 @@ std::vector<std::string> PhysicsConfig::effect_names() const {
   if (lennard_jones_wall) n.emplace_back(LennardJonesWall::name);
   if (energy) n.emplace_back(EnergyEquation::name);
   if (sponge) n.emplace_back(SpongeLayer::name);
+  n.emplace_back(integrator == Integrator::Symplectic ? "symplectic_integrator" : "leap_frog_integrator");
   return n;
 }
 
@@ -228,6 +229,90 @@ TimeStepInfo Solver::time_step_bound() const {
   return info;
 }
 
+void Solver::move_walls_to(double t) {
+  if (!walls_move_) return;
+  move_walls(t);
+  if (config_.lennard_jones_wall && walls_.size() > 0) {
+    wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
+    permute_walls(walls_, perm_);
+  }
+}
+
+// Leap-frog in kick-drift-kick form (Monaghan 2005, sec. 6): half kick and full drift with
+// the rates at level n; velocity and density at n+1 predicted with the same rates, the rates
+// evaluated there, and a second half kick.
+void Solver::advance_leap_frog(double dt) {
+  auto& f = fluid_;
+  const std::size_t n = f.size();
+  const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.vx[i] += half * f.ax[i];
+    f.vy[i] += half * f.ay[i];
+    f.rho[i] += half * f.drho[i];
+    f.x[i] += dt * f.vx[i];
+    f.y[i] += dt * f.vy[i];
+  }
+  if (config_.energy)
+    for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
+  sort_fluid();
+  move_walls_to(time_ + dt);
+  vx_pred_.resize(n); vy_pred_.resize(n); rho_pred_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    vx_pred_[i] = f.vx[i] + half * f.ax[i];
+    vy_pred_[i] = f.vy[i] + half * f.ay[i];
+    rho_pred_[i] = f.rho[i] + half * f.drho[i];
+  }
+  compute_rates(vx_pred_, vy_pred_, rho_pred_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.vx[i] += half * f.ax[i];
+    f.vy[i] += half * f.ay[i];
+    f.rho[i] += half * f.drho[i];
+  }
+  if (config_.energy)
+    for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
+}
+
+// Symplectic position Verlet (Leimkuhler, Reich & Skeel 1996; the DualSPHysics form,
+// Gomez-Gesteira et al. 2012): drift half a step, evaluate the rates at n+1/2 (velocity and
+// density there predicted with the previous half-step rates), kick the velocity a full step,
+// drift the second half with the new velocity; density by rho^{n+1} = rho^n (2 - eps)/(2 + eps),
+// eps = -(drho/rho)^{n+1/2} dt. One force evaluation per step, like the leap-frog.
+void Solver::advance_symplectic(double dt) {
+  auto& f = fluid_;
+  const std::size_t n = f.size();
+  const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.x[i] += half * f.vx[i];
+    f.y[i] += half * f.vy[i];
+  }
+  sort_fluid();
+  move_walls_to(time_ + half);
+  vx_pred_.resize(n); vy_pred_.resize(n); rho_pred_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    vx_pred_[i] = f.vx[i] + half * f.ax[i];
+    vy_pred_[i] = f.vy[i] + half * f.ay[i];
+    rho_pred_[i] = f.rho[i] + half * f.drho[i];
+  }
+  compute_rates(vx_pred_, vy_pred_, rho_pred_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.vx[i] += dt * f.ax[i];
+    f.vy[i] += dt * f.ay[i];
+    f.x[i] += half * f.vx[i];
+    f.y[i] += half * f.vy[i];
+    const double eps = -f.drho[i] / rho_pred_[i] * dt;
+    f.rho[i] *= (2.0 - eps) / (2.0 + eps);
+  }
+  if (config_.energy)
+    for (std::size_t i = 0; i < n; ++i) f.e[i] += dt * f.de[i];
+  move_walls_to(time_ + dt);
+}
+
 const Health& Solver::step(double dt_limit) {
   if (!health_.ok) return health_;
   last_dt_ = time_step_bound();
@@ -242,46 +327,12 @@ const Health& Solver::step(double dt_limit) {
   last_dt_.dt = dt;
   auto& f = fluid_;
   const std::size_t n = f.size();
-  const double half = 0.5 * dt;
-  // Leap-frog (kick-drift-kick form, Monaghan 2005 sec. 6): half kick and full drift.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    f.vx[i] += half * f.ax[i];
-    f.vy[i] += half * f.ay[i];
-    f.rho[i] += half * f.drho[i];
-    f.x[i] += dt * f.vx[i];
-    f.y[i] += dt * f.vy[i];
-  }
-  if (config_.energy)
-    for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
-  sort_fluid();
-  if (walls_move_ && config_.lennard_jones_wall && walls_.size() > 0) {
-    move_walls(time_ + dt);
-    wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
-    permute_walls(walls_, perm_);
-  } else if (walls_move_) {
-    move_walls(time_ + dt);
-  }
-  // Velocity and density at the new level are predicted with the old rates, then the
-  // rates are evaluated there and the second half kick completes the step.
-  vx_pred_.resize(n); vy_pred_.resize(n); rho_pred_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    vx_pred_[i] = f.vx[i] + half * f.ax[i];
-    vy_pred_[i] = f.vy[i] + half * f.ay[i];
-    rho_pred_[i] = f.rho[i] + half * f.drho[i];
-  }
   try {
-    compute_rates(vx_pred_, vy_pred_, rho_pred_);
+    if (config_.integrator == Integrator::Symplectic) advance_symplectic(dt);
+    else advance_leap_frog(dt);
   } catch (const std::runtime_error& e) {
     health_ = {false, "neighbours", e.what(), steps_ + 1, time_ + dt, -1, 0};
     return health_;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    f.vx[i] += half * f.ax[i];
-    f.vy[i] += half * f.ay[i];
-    f.rho[i] += half * f.drho[i];
   }
   if (config_.sponge) {
     const SpongeLayer& sp = *config_.sponge;
@@ -300,8 +351,6 @@ const Health& Solver::step(double dt_limit) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) { f.vx[i] *= damp; f.vy[i] *= damp; }
   }
-  if (config_.energy)
-    for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
   time_ += dt;
   ++steps_;
   check_health();

@@ -31,6 +31,8 @@ struct TimeStepControl {
 
 struct Box { double xmin, ymin, xmax, ymax; };
 
+enum class Integrator { LeapFrog, Symplectic };
+
 struct PhysicsConfig {
   KernelType kernel = KernelType::CubicSpline;
   double spacing_m = 0.0;           // initial particle spacing dx
@@ -43,6 +45,7 @@ struct PhysicsConfig {
   std::optional<SpongeLayer> sponge;
   std::optional<LennardJonesWall> lennard_jones_wall;
   bool energy = false;              // integrate the energy equation
+  Integrator integrator = Integrator::LeapFrog;
   TimeStepControl time_step;
   double max_density_deviation = 0.2;  // |rho/rho0 - 1| beyond this stops the run
   Box domain{};                     // a fluid particle outside it has left the tank
@@ -102,6 +105,9 @@ class Solver {
  private:
   void sort_fluid();
   void move_walls(double t);
+  void move_walls_to(double t);  // moves the walls and re-sorts their grid, if any move
+  void advance_leap_frog(double dt);
+  void advance_symplectic(double dt);
   void compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
                      const std::vector<double>& rho);
   void check_health();
