@@ -252,14 +252,15 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   flume::FlumeSpec s;
   s.source = file;
   Reader top(root, "", file, 1);
-  const auto need_table = [&](const std::string& k) -> const toml::table& {
+  // A required section: its reader, or an error naming the section.
+  const auto section = [&](const std::string& k) {
     const toml::table* t = top.table(k);
     if (!t) throw SceneError(file, 1, k, "section [" + k + "] is required");
-    return *t;
+    return Reader(*t, k, file, line_of(*t));
   };
 
   // [scene]
-  Reader scene(need_table("scene"), "scene", file, line_of(*root.get("scene")));
+  Reader scene = section("scene");
   s.name = scene.string("name", std::nullopt);
   s.duration_s = scene.number("duration_s", std::nullopt, 0, 1e6, true);
   s.preset = scene.string("preset", "thesis", {"thesis"});
@@ -268,14 +269,14 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   scene.finish();
 
   // [fluid]
-  Reader fluid(need_table("fluid"), "fluid", file, line_of(*root.get("fluid")));
+  Reader fluid = section("fluid");
   s.depth_m = fluid.number("depth_m", std::nullopt, 0, 1e3, true);
   s.density_kgpm3 = fluid.number("density_kgpm3", 1000.0, 0, 1e5, true);
   s.arrangement = fluid.string("arrangement", "staggered", {"staggered", "square"});
   fluid.finish();
 
   // [resolution]
-  Reader res(need_table("resolution"), "resolution", file, line_of(*root.get("resolution")));
+  Reader res = section("resolution");
   const bool by_count = res.has("particles_per_depth"), by_spacing = res.has("spacing_m");
   if (by_count == by_spacing)
     throw SceneError(file, res.line(), "resolution", "give exactly one of particles_per_depth and spacing_m");
@@ -327,7 +328,7 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   }
 
   // [tank]
-  Reader tank(need_table("tank"), "tank", file, line_of(*root.get("tank")));
+  Reader tank = section("tank");
   s.length_m = tank.number("length_m", std::nullopt, 0, 1e5, true);
   s.wall_height_m = tank.number("wall_height_m", 1.5 * s.depth_m, 0, 1e4, true);
   if (s.wall_height_m <= s.depth_m) tank.fail("wall_height_m", "must be above the still-water depth");
@@ -531,6 +532,9 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
 }
 
 flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw SceneError(path, 0, "", "not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path, 0, "", "cannot open the scene file");
   std::stringstream ss;

@@ -145,3 +145,15 @@ BOOST_AUTO_TEST_CASE(the_cli_writes_nothing_for_a_bad_scene) {
   BOOST_TEST(!fs::exists(dir / "out" / "gauges.csv"));
   fs::remove_all(dir);
 }
+
+BOOST_AUTO_TEST_CASE(hostile_files_fail_cleanly) {
+  BOOST_CHECK_THROW(io::parse_scene("", "empty.toml"), io::SceneError);
+  BOOST_CHECK_THROW(io::parse_scene("scene = 3\n", "notatable.toml"), io::SceneError);
+  std::string garbage;
+  for (int i = 0; i < 4000; ++i) garbage += static_cast<char>((i * 7919) % 256);
+  BOOST_CHECK_THROW(io::parse_scene(garbage, "garbage.toml"), io::SceneError);
+  BOOST_CHECK_THROW(io::load_scene(std::filesystem::temp_directory_path().string()), io::SceneError);
+  BOOST_CHECK_THROW(io::load_scene("/nonexistent/scene.toml"), io::SceneError);
+  BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"noequals"}), io::SceneError);
+  BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.depth_m.x=1"}), io::SceneError);
+}
