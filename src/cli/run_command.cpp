@@ -18,7 +18,7 @@ struct RunArgs {
   std::string scene, out;
   std::vector<std::string> sets;
   int threads = 0;
-  bool figures = true, frames = true;
+  bool figures = true, frames = true, check = false;
 };
 }  // namespace
 
@@ -49,6 +49,7 @@ Action add_run_command(CLI::App& app) {
   run->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_flag("!--no-figures", args->figures, "Do not draw gauges.png and snapshot.png");
   run->add_flag("!--no-frames", args->frames, "Do not write VTU frames");
+  run->add_flag("--check", args->check, "Only check the scene and build its particles; print the counts, write nothing");
   return [args]() -> int {
     flume::FlumeSpec spec;
     std::unique_ptr<flume::Flume> fl;
@@ -62,6 +63,11 @@ Action add_run_command(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       std::cerr << "sphflume: bad scene: " << args->scene << ": " << e.what() << "\n";
       return exit_bad_input;
+    }
+    if (args->check) {
+      std::cout << "scene ok: " << fl->fluid_count() << " fluid + " << fl->wall_count() << " wall particles, dx = "
+                << spec.spacing_m << " m, h = " << fl->smoothing_length() << " m, c0 = " << fl->sound_speed() << " m/s\n";
+      return exit_ok;
     }
     if (args->threads > 0) omp_set_num_threads(args->threads);
     const int threads = args->threads > 0 ? args->threads : omp_get_max_threads();
