@@ -95,6 +95,12 @@ Action add_run_command(CLI::App& app) {
       std::cerr << "sphflume: UNSTABLE (" << result.health.quantity << "): " << result.health.detail << "\n";
       return exit_unstable;
     }
+    if (summary.contains("wave_heights"))
+      for (const auto& h : summary["wave_heights"])
+        if (h.contains("height_m"))
+          std::cerr << "sphflume: gauge " << h["gauge"].get<std::string>() << " (x = " << h["x_m"].get<double>()
+                    << " m): steady wave height " << h["height_m"].get<double>() << " m = "
+                    << h["height_over_biesel"].get<double>() << " x Biesel\n";
     std::cerr << "sphflume: done: " << result.steps << " steps in " << result.wall_time_s << " s ("
               << summary["particle_steps_per_s"].get<double>() << " particle-steps/s), max density deviation "
               << summary["max_density_deviation"].get<double>() << ", wall penetrations "
