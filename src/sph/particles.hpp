@@ -8,6 +8,14 @@
 
 namespace sph {
 
+// v[k] <- v[perm[k]] for every k, through a scratch buffer of the same type (swapped in).
+template <class T>
+void apply_permutation(std::vector<T>& v, const std::vector<std::uint32_t>& perm, std::vector<T>& scratch) {
+  scratch.resize(perm.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) scratch[k] = v[perm[k]];
+  v.swap(scratch);
+}
+
 struct FluidParticles {
   // State integrated in time (leap-frog), at the current time level n.
   std::vector<double> x, y;      // position [m]
@@ -28,8 +36,10 @@ struct FluidParticles {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n, bool with_energy);
-  // Reorder every field by perm (new index k holds old index perm[k]); scratch is reused.
-  void permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch);
+  // Reorder every field by perm (new index k holds old index perm[k]); the scratch buffers
+  // are reused from step to step, so sorting allocates nothing.
+  void permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch,
+               std::vector<std::uint32_t>& scratch_id);
 };
 
 struct WallParticles {
@@ -38,6 +48,8 @@ struct WallParticles {
   std::vector<double> vx, vy;    // current velocity [m/s]
   std::vector<std::uint16_t> body;  // index of the rigid wall body it belongs to
   std::size_t size() const { return x.size(); }
+  void permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch,
+               std::vector<std::uint16_t>& scratch_body);
   void add(double px, double py, std::uint16_t b) {
     x0.push_back(px); y0.push_back(py); x.push_back(px); y.push_back(py);
     vx.push_back(0.0); vy.push_back(0.0); body.push_back(b);

@@ -49,24 +49,17 @@ void FluidParticles::resize(std::size_t n, bool with_energy) {
   id.resize(n);
 }
 
-void FluidParticles::permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch) {
-  const std::size_t n = size();
-  scratch.resize(n);
-  for (auto* v : {&x, &y, &vx, &vy, &rho, &ax, &ay, &drho, &e, &de}) {
-    if (v->empty()) continue;
-    for (std::size_t k = 0; k < n; ++k) scratch[k] = (*v)[perm[k]];
-    v->swap(scratch);
-  }
-  std::vector<std::uint32_t> old = id;
-  for (std::size_t k = 0; k < n; ++k) id[k] = old[perm[k]];
+void FluidParticles::permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch,
+                             std::vector<std::uint32_t>& scratch_id) {
+  for (auto* v : {&x, &y, &vx, &vy, &rho, &ax, &ay, &drho, &e, &de})
+    if (!v->empty()) apply_permutation(*v, perm, scratch);
+  apply_permutation(id, perm, scratch_id);
 }
 
-static void permute_walls(WallParticles& w, const std::vector<std::uint32_t>& perm) {
-  auto apply = [&](auto& v) {
-    auto old = v;
-    for (std::size_t k = 0; k < perm.size(); ++k) v[k] = old[perm[k]];
-  };
-  apply(w.x0); apply(w.y0); apply(w.x); apply(w.y); apply(w.vx); apply(w.vy); apply(w.body);
+void WallParticles::permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch,
+                            std::vector<std::uint16_t>& scratch_body) {
+  for (auto* v : {&x0, &y0, &x, &y, &vx, &vy}) apply_permutation(*v, perm, scratch);
+  apply_permutation(body, perm, scratch_body);
 }
 
 Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
@@ -89,7 +82,7 @@ Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
     wall_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, c.lennard_jones_wall->r0);
     move_walls(0.0);
     wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
-    permute_walls(walls_, perm_);
+    walls_.permute(perm_, scratch_wall_, scratch_body_);
   }
   if (c.energy && fluid_.e.size() != fluid_.size()) fluid_.e.assign(fluid_.size(), 0.0);
   if (c.energy) fluid_.de.assign(fluid_.size(), 0.0);
@@ -101,15 +94,18 @@ Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
 
 void Solver::sort_fluid() {
   fluid_grid_.sort(fluid_.x.data(), fluid_.y.data(), fluid_.size(), perm_);
-  fluid_.permute(perm_, scratch_);
+  fluid_.permute(perm_, scratch_, scratch_id_);
 }
 
 void Solver::move_walls(double t) {
+  // Each body's motion once, then every particle of it.
+  body_state_.assign(motions_.size(), RigidState{});
+  for (std::size_t b = 0; b < motions_.size(); ++b)
+    if (motions_[b]) body_state_[b] = motions_[b](t);
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     const std::size_t b = walls_.body[k];
     if (b >= motions_.size() || !motions_[b]) continue;
-    // Bodies are few; evaluating the motion per particle keeps this loop trivial and exact.
-    const RigidState s = motions_[b](t);
+    const RigidState& s = body_state_[b];
     walls_.x[k] = walls_.x0[k] + s.dx;
     walls_.y[k] = walls_.y0[k] + s.dy;
     walls_.vx[k] = s.vx;
@@ -234,8 +230,24 @@ void Solver::move_walls_to(double t) {
   move_walls(t);
   if (config_.lennard_jones_wall && walls_.size() > 0) {
     wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
-    permute_walls(walls_, perm_);
+    walls_.permute(perm_, scratch_wall_, scratch_body_);
   }
+}
+
+// Rates at the current positions, with velocity and density predicted `ahead` seconds on from
+// the stored ones with the stored rates (both integrators need the velocity-dependent forces
+// at a level where the velocity is not yet known).
+void Solver::evaluate_rates_ahead(double ahead) {
+  auto& f = fluid_;
+  const std::size_t n = f.size();
+  vx_pred_.resize(n); vy_pred_.resize(n); rho_pred_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    vx_pred_[i] = f.vx[i] + ahead * f.ax[i];
+    vy_pred_[i] = f.vy[i] + ahead * f.ay[i];
+    rho_pred_[i] = f.rho[i] + ahead * f.drho[i];
+  }
+  compute_rates(vx_pred_, vy_pred_, rho_pred_);
 }
 
 // Leap-frog in kick-drift-kick form (Monaghan 2005, sec. 6): half kick and full drift with
@@ -257,14 +269,7 @@ void Solver::advance_leap_frog(double dt) {
     for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
   sort_fluid();
   move_walls_to(time_ + dt);
-  vx_pred_.resize(n); vy_pred_.resize(n); rho_pred_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    vx_pred_[i] = f.vx[i] + half * f.ax[i];
-    vy_pred_[i] = f.vy[i] + half * f.ay[i];
-    rho_pred_[i] = f.rho[i] + half * f.drho[i];
-  }
-  compute_rates(vx_pred_, vy_pred_, rho_pred_);
+  evaluate_rates_ahead(half);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     f.vx[i] += half * f.ax[i];
@@ -291,14 +296,7 @@ void Solver::advance_symplectic(double dt) {
   }
   sort_fluid();
   move_walls_to(time_ + half);
-  vx_pred_.resize(n); vy_pred_.resize(n); rho_pred_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    vx_pred_[i] = f.vx[i] + half * f.ax[i];
-    vy_pred_[i] = f.vy[i] + half * f.ay[i];
-    rho_pred_[i] = f.rho[i] + half * f.drho[i];
-  }
-  compute_rates(vx_pred_, vy_pred_, rho_pred_);
+  evaluate_rates_ahead(half);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     f.vx[i] += dt * f.ax[i];
@@ -433,7 +431,7 @@ std::size_t Solver::bytes_allocated() const {
                         &f.p, &f.p_over_rho2, &f.c, &vx_pred_, &vy_pred_, &rho_pred_, &mu_max_,
                         &scratch_})
     b += v->capacity() * sizeof(double);
-  b += f.id.capacity() * 4 + perm_.capacity() * 4;
+  b += (f.id.capacity() + scratch_id_.capacity() + perm_.capacity()) * 4;
   const auto& w = walls_;
   for (const auto* v : {&w.x0, &w.y0, &w.x, &w.y, &w.vx, &w.vy}) b += v->capacity() * sizeof(double);
   b += w.body.capacity() * 2;

@@ -106,6 +106,7 @@ class Solver {
   void sort_fluid();
   void move_walls(double t);
   void move_walls_to(double t);  // moves the walls and re-sorts their grid, if any move
+  void evaluate_rates_ahead(double ahead);
   void advance_leap_frog(double dt);
   void advance_symplectic(double dt);
   void compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
@@ -127,7 +128,10 @@ class Solver {
   std::vector<double> rho_h_table_;
   double rho_h_y0_ = 0, rho_h_inv_dy_ = 0;
   std::vector<std::uint32_t> perm_;
-  std::vector<double> scratch_;
+  std::vector<double> scratch_, scratch_wall_;  // separate, so neither is resized every step
+  std::vector<std::uint32_t> scratch_id_;
+  std::vector<std::uint16_t> scratch_body_;
+  std::vector<RigidState> body_state_;  // each wall body's motion at the time being set
   double time_ = 0;
   long steps_ = 0;
   long settle_steps_ = 0;
