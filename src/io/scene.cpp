@@ -414,13 +414,13 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
       int idx = 0;
       for (const toml::node& e : *arr) {
         Reader r(*e.as_table(), std::string(key) + "[" + std::to_string(idx) + "]", file, line_of(e));
-        fn(r, *e.as_table(), idx++);
+        fn(r, idx++);
         r.finish();
       }
     }
   };
   std::set<std::string> names;
-  read_list("gauge", [&](Reader& r, const toml::table& t, int idx) {
+  read_list("gauge", [&](Reader& r, int idx) {
     flume::GaugeSpec g;
     g.name = r.string("name", "g" + std::to_string(idx + 1));
     if (g.name.empty() || g.name.find_first_of(",\"\n ") != std::string::npos)
@@ -431,10 +431,9 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
     g.x_m = parse_gauge_x(*xn, file, r.full("x"), wave, g.x_text);
     if (g.x_m <= 0 || g.x_m >= s.length_m)
       r.fail("x", "gauge at x = " + std::to_string(g.x_m) + " m lies outside the tank (0, " + std::to_string(s.length_m) + ")");
-    (void)t;
     s.gauges.push_back(g);
   });
-  read_list("probe", [&](Reader& r, const toml::table&, int idx) {
+  read_list("probe", [&](Reader& r, int idx) {
     flume::ProbeSpec p;
     p.name = r.string("name", "p" + std::to_string(idx + 1));
     if (p.name.empty() || p.name.find_first_of(",\"\n ") != std::string::npos)

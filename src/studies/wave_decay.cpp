@@ -40,8 +40,6 @@ Decay analyse(const CaseResult& r) {
   Decay d;
   if (!r.run.health.ok) return d;
   const auto w = waves::dispersion(r.spec.depth_m, r.spec.wavemaker.period_s, r.spec.g_mps2);
-  double sx = 0, sy = 0, sxx = 0, sxy = 0, sp = 0, sxp = 0;
-  std::size_t n = 0;
   double prev_phase = 0;
   for (std::size_t k = 0; k < r.spec.gauges.size(); ++k) {
     const auto h = flume::steady_wave_height(r.spec, k, r.t, r.eta[k]);
@@ -49,7 +47,7 @@ Decay analyse(const CaseResult& r) {
     const auto an = waves::harmonic_analysis(r.t, r.eta[k], r.spec.wavemaker.period_s, h->t_from_s, h->t_to_s, 3);
     // Unwrap the phase along x: it grows by about k dx from gauge to gauge.
     double ph = an.phase[0];
-    if (n > 0) {
+    if (!d.x.empty()) {
       const double expect = prev_phase + w.k * (h->x_m - d.x.back());
       ph += 2 * std::numbers::pi * std::round((expect - ph) / (2 * std::numbers::pi));
     }
@@ -58,14 +56,10 @@ Decay analyse(const CaseResult& r) {
     d.H.push_back(h->height_m);
     d.phase.push_back(ph);
     if (std::abs(h->x_m - w.wavelength_m) < 1e-6 * w.wavelength_m + 1e-9) d.H1_ratio = h->ratio;
-    sx += h->x_m; sy += std::log(h->height_m); sxx += h->x_m * h->x_m; sxy += h->x_m * std::log(h->height_m);
-    sp += ph; sxp += h->x_m * ph;
-    ++n;
   }
-  if (n < 3) return d;
-  const double den = n * sxx - sx * sx;
-  const double kappa = -(n * sxy - sx * sy) / den;          // ln H = ln H0 - kappa x
-  const double k_sph = (n * sxp - sx * sp) / den;           // phase = k x + const
+  if (d.x.size() < 3) return d;
+  const double kappa = waves::exponential_decay_fit(d.x, d.H).kappa;  // H = H0 exp(-kappa x)
+  const double k_sph = waves::least_squares_line(d.x, d.phase).slope;  // phase = k x + const
   d.decay_per_L = 100.0 * (1.0 - std::exp(-kappa * w.wavelength_m));
   d.celerity_error = 100.0 * (w.k / k_sph - 1.0);
   d.ok = true;

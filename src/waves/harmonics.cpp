@@ -67,4 +67,25 @@ CrossingHeights zero_up_crossing_heights(const std::vector<double>& t, const std
   return c;
 }
 
+LineFit least_squares_line(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  if (n < 2 || y.size() != n) throw std::invalid_argument("least_squares_line: need two or more (x, y) points");
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < n; ++k) { sx += x[k]; sy += y[k]; sxx += x[k] * x[k]; sxy += x[k] * y[k]; }
+  const double den = n * sxx - sx * sx;
+  if (!(std::abs(den) > 0)) throw std::invalid_argument("least_squares_line: all x are equal");
+  const double slope = (n * sxy - sx * sy) / den;
+  return {slope, (sy - slope * sx) / n};
+}
+
+DecayFit exponential_decay_fit(const std::vector<double>& x, const std::vector<double>& H) {
+  std::vector<double> lnH;
+  for (double h : H) {
+    if (!(h > 0)) throw std::invalid_argument("exponential_decay_fit: heights must be positive");
+    lnH.push_back(std::log(h));
+  }
+  const LineFit f = least_squares_line(x, lnH);
+  return {std::exp(f.intercept), -f.slope};
+}
+
 }  // namespace waves

@@ -26,4 +26,11 @@ struct CrossingHeights {
 CrossingHeights zero_up_crossing_heights(const std::vector<double>& t, const std::vector<double>& eta,
                                          double t_from, double t_to);
 
+// Along-flume fits of gauge results (first-harmonic heights and phases against x).
+struct LineFit { double slope, intercept; };
+LineFit least_squares_line(const std::vector<double>& x, const std::vector<double>& y);
+// H(x) = H0 exp(-kappa x), fitted as a line through (x, ln H).
+struct DecayFit { double H0, kappa; };
+DecayFit exponential_decay_fit(const std::vector<double>& x, const std::vector<double>& H);
+
 }  // namespace waves

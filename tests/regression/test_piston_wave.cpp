@@ -76,8 +76,8 @@ BOOST_AUTO_TEST_CASE(piston_generates_the_biesel_wave) {
   BOOST_REQUIRE_MESSAGE(res.health.ok, res.health.detail);
   BOOST_TEST(res.max_wall_penetrations == 0);
 
-  // Least-squares line through (x, ln H).
-  double sx = 0, sy = 0, sxx = 0, sxy = 0, HB = 0, H_L = 0;
+  std::vector<double> xs, Hs;
+  double HB = 0, H_L = 0;
   const std::size_t n = spec.gauges.size();
   double previous = 1e9;
   for (std::size_t k = 0; k < n; ++k) {
@@ -88,12 +88,13 @@ BOOST_AUTO_TEST_CASE(piston_generates_the_biesel_wave) {
                                 << " s: H = " << h->height_m << " m = " << h->ratio << " x Biesel");
     BOOST_TEST(h->height_m < previous, "the height grows along the flume at " << h->gauge);
     previous = h->height_m;
-    sx += h->x_m; sy += std::log(h->height_m); sxx += h->x_m * h->x_m; sxy += h->x_m * std::log(h->height_m);
+    xs.push_back(h->x_m);
+    Hs.push_back(h->height_m);
     HB = h->biesel_height_m;
     if (h->gauge == "L") H_L = h->height_m;
   }
-  const double kappa = -(n * sxy - sx * sy) / (n * sxx - sx * sx);
-  const double H0 = std::exp((sy + kappa * sx) / n);
+  const auto fit = waves::exponential_decay_fit(xs, Hs);
+  const double kappa = fit.kappa, H0 = fit.H0;
   const auto w = waves::dispersion(spec.depth_m, 2.0);
   BOOST_TEST_MESSAGE("generated height (extrapolated to the paddle) " << H0 << " m = " << H0 / HB
                      << " x Biesel; decay " << 100 * (1 - std::exp(-kappa * w.wavelength_m))

@@ -44,6 +44,15 @@ BOOST_AUTO_TEST_CASE(biesel_piston) {
   BOOST_TEST(std::abs(waves::piston_height_over_stroke(50) - 2) < 1e-12);       // deep: H/S = 2
 }
 
+BOOST_AUTO_TEST_CASE(decay_fit_recovers_an_exponential) {
+  std::vector<double> x, H;
+  for (int k = 0; k < 6; ++k) { x.push_back(0.5 * k + 1); H.push_back(0.1 * std::exp(-0.07 * x.back())); }
+  const auto f = waves::exponential_decay_fit(x, H);
+  BOOST_TEST(std::abs(f.H0 - 0.1) < 1e-12);
+  BOOST_TEST(std::abs(f.kappa - 0.07) < 1e-12);
+  BOOST_CHECK_THROW(waves::least_squares_line({1.0, 1.0}, {2.0, 3.0}), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(harmonic_analysis_recovers_a_synthetic_record) {
   const double T = 2.0, w = 2 * std::numbers::pi / T;
   std::vector<double> t, e;
