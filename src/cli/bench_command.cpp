@@ -99,6 +99,11 @@ Action add_bench_command(CLI::App& app) {
         {"with density diffusion (fourtakas)", [](flume::FlumeSpec& s) { s.density_diffusion = true; }},
         {"with density diffusion (molteni_colagrossi)", [](flume::FlumeSpec& s) { s.density_diffusion = true; s.diffusion_variant = "molteni_colagrossi"; }},
         {"symplectic integrator instead of leap-frog", [](flume::FlumeSpec& s) { s.integrator = "symplectic"; }},
+        {"dummy-particle walls (Adami 2012) instead of Lennard-Jones", [](flume::FlumeSpec& s) { s.lennard_jones_wall = false; s.dummy_particle_walls = true; }},
+        {"modern preset (Wendland h = 2 dx, laminar, Fourtakas, dummy walls)", [](flume::FlumeSpec& s) {
+           s.kernel = sph::KernelType::WendlandC2; s.smoothing_ratio = 2.0; s.artificial_viscosity = false;
+           s.laminar_viscosity = true; s.density_diffusion = true; s.lennard_jones_wall = false;
+           s.dummy_particle_walls = true; s.arrangement = "square"; }},
         {"with a sponge layer over the last 5 m", [](flume::FlumeSpec& s) { s.absorber = {"sponge", 5.0, 6.28}; }},
     };
     std::printf("\nCost of each optional effect (%d particles per depth, %d threads): time per step relative to the baseline\n", rows, th);

@@ -21,7 +21,7 @@ Action add_study_command(CLI::App& app) {
                                             "verdict.json and section.tex in --out); exit 0 all metrics pass, 4 some miss");
   s->add_option("name", a->name, "Study name (see --list)");
   s->add_option("--out", a->out, "Output directory (default out/studies/NAME)");
-  s->add_flag("--quick", a->quick, "The shortened form (fewer wavelengths, coarser) used by make test");
+  s->add_flag("--quick", a->quick, "The shortened form (fewer wavelengths, coarser)");
   s->add_option("--jobs", a->jobs, "Runs in parallel, one thread each (default 2)")->check(CLI::Range(1, 64));
   s->add_flag("--list", a->list, "List the studies");
   return [a]() -> int {

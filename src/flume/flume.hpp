@@ -33,6 +33,7 @@ class Flume {
   double max_fluid_speed() const;  // [m/s]
   std::size_t fluid_count() const { return solver_->fluid().size(); }
   std::size_t wall_count() const { return solver_->walls().size(); }
+  int wall_layers() const { return wall_layers_; }
   // Elevations at the gauges (above each gauge's zero) and velocities at the probes, now.
   std::vector<double> gauge_elevations() const;
   // Zeroes every gauge on the water as it is now, as a laboratory zeroes its gauges on the
@@ -48,8 +49,9 @@ class Flume {
  private:
   FlumeSpec spec_;
   std::unique_ptr<PistonMotion> piston_;
-  std::vector<std::vector<Point>> solid_lines_;
-  std::vector<double> gauge_zero_;  // still-water reading of each gauge [m]  // obstacles' wall-particle polygons
+  std::vector<std::vector<Point>> solid_lines_;  // obstacles' first wall-particle polygons
+  int wall_layers_ = 1;             // wall-particle layers behind each solid surface
+  std::vector<double> gauge_zero_;  // still-water reading of each gauge [m]
   std::unique_ptr<sph::Solver> solver_;
 };
 

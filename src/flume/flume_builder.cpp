@@ -1,7 +1,8 @@
 // Builds the particles of a flume (thesis sec. II): a staggered lattice of water
 // (Dalrymple & Knio 2000) at hydrostatic density, a line of wall particles for the bed,
 // the far wall, the piston paddle and each obstacle, all placed half a spacing outside the
-// solid surface so that the first water particles sit one spacing r0 = dx from them.
+// solid surface so that the first water particles sit one spacing r0 = dx from them; with
+// dummy-particle walls, further layers behind that line fill the kernel support.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -110,32 +111,56 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     travel = 0.5 * spec_.wavemaker.stroke_m;
     for (double x : spec_.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
   }
+  // Wall layers: one line for the Lennard-Jones walls; for dummy-particle walls, enough
+  // layers (spaced ws) that a fluid particle half a spacing from the surface sees a full
+  // kernel support of wall behind it.
+  const double support = sph::kernel_support_ratio(spec_.kernel) * h;
+  const int layers = spec_.dummy_particle_walls
+                         ? std::max(1, static_cast<int>(std::ceil((support - 0.5 * dx) / ws - 1e-9)))
+                         : 1;
+  wall_layers_ = layers;
   const double x_left = -0.5 * dx, x_right = L + 0.5 * dx;
-  const double x_bed_start = x_left - travel - 2 * dx;
+  const double x_bed_start = x_left - travel - (layers - 1) * ws - 2 * dx;
+  const double x_bed_end = x_right + (layers - 1) * ws;
 
   // Walls. Body 0 is fixed (bed, far wall, obstacles), body 1 is the paddle.
   sph::WallParticles walls;
-  std::vector<Point> bed_line;
-  {
-    std::vector<Point> line;
-    line.push_back({x_bed_start, interpolate_bed(spec_.bed, x_bed_start) - 0.5 * dx});
-    for (const Point& p : spec_.bed)
-      if (p.x > x_bed_start && p.x < x_right) line.push_back({p.x, p.y - 0.5 * dx});
-    line.push_back({x_right, interpolate_bed(spec_.bed, x_right) - 0.5 * dx});
-    sample_polyline(line, ws, false, bed_line);
+  walls.mass = spec_.density_kgpm3 * ws * ws;
+  std::vector<Point> bed_line;  // the first bed layer
+  for (int k = 0; k < layers; ++k) {
+    // Sampled from the far end back, so that the bed layers line up with the far wall's columns.
+    const double off = 0.5 * dx + k * ws;
+    std::vector<Point> line, pts;
+    line.push_back({x_bed_end, interpolate_bed(spec_.bed, x_bed_end) - off});
+    for (auto p = spec_.bed.rbegin(); p != spec_.bed.rend(); ++p)
+      if (p->x > x_bed_start && p->x < x_bed_end) line.push_back({p->x, p->y - off});
+    line.push_back({x_bed_start, interpolate_bed(spec_.bed, x_bed_start) - off});
+    sample_polyline(line, ws, false, pts);
+    for (const Point& p : pts) walls.add(p.x, p.y, 0);
+    if (k == 0) bed_line = pts;
   }
-  for (const Point& p : bed_line) walls.add(p.x, p.y, 0);
   const double top = spec_.wall_height_m;
-  for (double y = interpolate_bed(spec_.bed, x_right) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
-    walls.add(x_right, y, 0);
   const std::uint16_t paddle_body = piston_ ? 1 : 0;
-  for (double y = interpolate_bed(spec_.bed, x_left) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
-    walls.add(x_left, y, paddle_body);
+  for (int k = 0; k < layers; ++k) {
+    for (double y = interpolate_bed(spec_.bed, x_right) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
+      walls.add(x_right + k * ws, y, 0);
+    for (double y = interpolate_bed(spec_.bed, x_left) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
+      walls.add(x_left - k * ws, y, paddle_body);
+  }
   for (const ObstacleSpec& o : spec_.obstacles) {
     solid_lines_.push_back(inset_polygon(o.polygon, 0.5 * dx));
-    std::vector<Point> pts;
-    sample_polyline(solid_lines_.back(), ws, true, pts);
-    for (const Point& p : pts) walls.add(p.x, p.y, 0);
+    const double area = std::abs(signed_area(o.polygon));
+    for (int k = 0; k < layers; ++k) {
+      const std::vector<Point> ring = k == 0 ? solid_lines_.back() : inset_polygon(o.polygon, 0.5 * dx + k * ws);
+      // An inset that has turned inside out (or vanished) means the solid is full.
+      const double a = signed_area(ring);
+      if (!(a > 0) || a > area) break;
+      std::vector<Point> pts;
+      sample_polyline(ring, ws, true, pts);
+      // Below the bed surface the bed's own layers are the wall already.
+      for (const Point& p : pts)
+        if (k == 0 || p.y > interpolate_bed(spec_.bed, p.x) - 0.5 * dx + 0.5 * ws) walls.add(p.x, p.y, 0);
+    }
   }
 
   // Physics.
@@ -158,6 +183,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     dd.still_level_m = d;
     cfg.density_diffusion = dd;
   }
+  if (spec_.dummy_particle_walls) cfg.dummy_walls = sph::DummyParticleWalls{spec_.wall_no_slip};
   if (spec_.lennard_jones_wall) {
     sph::LennardJonesWall lj;
     lj.D = spec_.lj_strength_m2ps2 ? *spec_.lj_strength_m2ps2 : lj_strength_factor * g * d;
@@ -171,8 +197,8 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   cfg.integrator = spec_.integrator == "symplectic" ? sph::Integrator::Symplectic : sph::Integrator::LeapFrog;
   cfg.max_density_deviation = spec_.max_density_deviation;
   double ymin = 0;
-  for (const Point& p : bed_line) ymin = std::min(ymin, p.y);
-  cfg.domain = {x_bed_start - 4 * h, ymin - 4 * h, x_right + 4 * h,
+  for (double y : walls.y) ymin = std::min(ymin, y);
+  cfg.domain = {x_bed_start - 4 * h, ymin - 4 * h, x_bed_end + 4 * h,
                 std::max(top, d) + 2 * d + 4 * h};
 
   // Water: a lattice filling [0, L] x [bed, d], staggered rows shifted by dx/2, kept where

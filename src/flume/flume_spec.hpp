@@ -88,6 +88,8 @@ struct FlumeSpec {
   double g_mps2 = 9.81;
   bool lennard_jones_wall = true;
   std::optional<double> lj_strength_m2ps2;  // D; default 5 g depth
+  bool dummy_particle_walls = false;  // Adami et al. (2012) walls with pressure, several layers
+  bool wall_no_slip = false;          // their viscous condition; free slip by default
   bool energy = false;
   double mach_factor = 10.0;       // c0 = mach_factor x max(sqrt(g d), paddle speed)
   std::optional<double> sound_speed_mps;  // overrides the rule above

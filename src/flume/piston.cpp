@@ -21,18 +21,21 @@ sph::RigidState PistonMotion::operator()(double t) const {
     const std::size_t k = static_cast<std::size_t>(it - t_.begin());
     const double slope = (x_[k] - x_[k - 1]) / (t_[k] - t_[k - 1]);
     r.dx = x_[k - 1] + slope * (t - t_[k - 1]);
-    r.vx = slope;
+    r.vx = slope;  // piecewise-linear record: the acceleration is zero between samples
     return r;
   }
   // Ramp w(t) = (1 - cos(pi t / t_r)) / 2 for t < t_r: X and dX/dt start from zero.
-  double w = 1.0, dw = 0.0;
+  double w = 1.0, dw = 0.0, ddw = 0.0;
   if (ramp_s_ > 0 && t < ramp_s_) {
-    w = 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_s_));
-    dw = 0.5 * std::numbers::pi / ramp_s_ * std::sin(std::numbers::pi * t / ramp_s_);
+    const double k = std::numbers::pi / ramp_s_;
+    w = 0.5 * (1.0 - std::cos(k * t));
+    dw = 0.5 * k * std::sin(k * t);
+    ddw = 0.5 * k * k * std::cos(k * t);
   }
   const double s = std::sin(omega_ * t), c = std::cos(omega_ * t);
   r.dx = half_stroke_ * s * w;
   r.vx = half_stroke_ * (omega_ * c * w + s * dw);
+  r.ax = half_stroke_ * (-omega_ * omega_ * s * w + 2.0 * omega_ * c * dw + s * ddw);
   return r;
 }
 

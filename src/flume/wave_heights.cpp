@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "waves/dispersion.hpp"
 #include "waves/harmonics.hpp"
@@ -39,6 +40,35 @@ std::optional<SteadyWaveHeight> steady_wave_height(const FlumeSpec& spec, std::s
   r.biesel_height_m = wm.stroke_m * waves::piston_height_over_stroke(w.kh);
   r.ratio = r.height_m / r.biesel_height_m;
   return r;
+}
+
+WaveDecay wave_decay(const FlumeSpec& spec, const std::vector<double>& t, const std::vector<std::vector<double>>& eta) {
+  WaveDecay d;
+  const auto w = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2);
+  double prev_phase = 0;
+  for (std::size_t k = 0; k < spec.gauges.size() && k < eta.size(); ++k) {
+    const auto h = steady_wave_height(spec, k, t, eta[k]);
+    if (!h || h->periods < 2) continue;
+    const auto an = waves::harmonic_analysis(t, eta[k], spec.wavemaker.period_s, h->t_from_s, h->t_to_s, 3);
+    // Unwrap the phase along x: it grows by about k dx from gauge to gauge.
+    double ph = an.phase[0];
+    if (!d.x.empty()) {
+      const double expect = prev_phase + w.k * (h->x_m - d.x.back());
+      ph += 2 * std::numbers::pi * std::round((expect - ph) / (2 * std::numbers::pi));
+    }
+    prev_phase = ph;
+    d.x.push_back(h->x_m);
+    d.H.push_back(h->height_m);
+    d.phase.push_back(ph);
+    if (std::abs(h->x_m - w.wavelength_m) < 1e-6 * w.wavelength_m + 1e-9) d.H1_over_biesel = h->ratio;
+  }
+  if (d.x.size() < 3) return d;
+  const double kappa = waves::exponential_decay_fit(d.x, d.H).kappa;   // H = H0 exp(-kappa x)
+  const double k_sph = waves::least_squares_line(d.x, d.phase).slope;  // phase = k x + const
+  d.decay_percent_per_L = 100.0 * (1.0 - std::exp(-kappa * w.wavelength_m));
+  d.celerity_error_percent = 100.0 * (w.k / k_sph - 1.0);
+  d.ok = true;
+  return d;
 }
 
 }  // namespace flume

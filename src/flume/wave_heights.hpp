@@ -27,4 +27,15 @@ std::optional<SteadyWaveHeight> steady_wave_height(const FlumeSpec& spec, std::s
                                                    const std::vector<double>& t,
                                                    const std::vector<double>& eta, std::string* reason = nullptr);
 
+// Decay of a regular wave along a row of gauges: the steady first-harmonic height at each
+// gauge fitted as H = H0 exp(-kappa x) (decay per wavelength 1 - exp(-kappa L)), the phase
+// unwrapped along x and fitted as k x + const (celerity error omega/k_SPH against the
+// dispersion relation), and the height at the gauge at x = 1 L against Biesel.
+struct WaveDecay {
+  std::vector<double> x, H, phase;  // per gauge with a steady window
+  double decay_percent_per_L = 0, H1_over_biesel = 0, celerity_error_percent = 0;
+  bool ok = false;                  // at least three gauges could be analysed
+};
+WaveDecay wave_decay(const FlumeSpec& spec, const std::vector<double>& t, const std::vector<std::vector<double>>& eta);
+
 }  // namespace flume

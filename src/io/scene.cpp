@@ -233,9 +233,18 @@ std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, c
 }
 
 const std::vector<std::string> known_effects{"artificial_viscosity", "laminar_viscosity", "density_diffusion",
-                                             "gravity", "lennard_jones_wall", "energy"};
-const std::map<std::string, std::vector<std::string>> presets{
-    {"thesis", {"artificial_viscosity", "gravity", "lennard_jones_wall"}}};
+                                             "gravity", "lennard_jones_wall", "dummy_particle_walls", "energy"};
+// A preset is the default of every physics choice; a scene's own keys override each one.
+struct Preset {
+  std::vector<std::string> effects;
+  std::string kernel, arrangement;
+  double smoothing_ratio, av_alpha;
+};
+// "thesis": the thesis's scheme (README "The thesis preset"). "modern": the combination that
+// measures best in the wave-decay study (README "The modern preset").
+const std::map<std::string, Preset> presets{
+    {"thesis", {{"artificial_viscosity", "gravity", "lennard_jones_wall"}, "cubic_spline", "staggered", 1.2, 0.1}},
+    {"modern", {{"laminar_viscosity", "density_diffusion", "gravity", "dummy_particle_walls"}, "wendland_c2", "square", 2.0, 0.01}}};
 
 }  // namespace
 
@@ -263,7 +272,9 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   Reader scene = section("scene");
   s.name = scene.string("name", std::nullopt);
   s.duration_s = scene.number("duration_s", std::nullopt, 0, 1e6, true);
-  s.preset = scene.string("preset", "thesis", {"thesis"});
+  s.preset = scene.string("preset", "thesis", {"thesis", "modern"});
+  const Preset& preset = presets.at(s.preset);
+  s.av_alpha = preset.av_alpha;
   s.settle_s = scene.number("settle_s", s.settle_s, 0, 1e4);
   s.settle_timescale_s = scene.number("settle_timescale_s", s.settle_timescale_s, 0, 1e3, true);
   scene.finish();
@@ -272,7 +283,7 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   Reader fluid = section("fluid");
   s.depth_m = fluid.number("depth_m", std::nullopt, 0, 1e3, true);
   s.density_kgpm3 = fluid.number("density_kgpm3", 1000.0, 0, 1e5, true);
-  s.arrangement = fluid.string("arrangement", "staggered", {"staggered", "square"});
+  s.arrangement = fluid.string("arrangement", preset.arrangement, {"staggered", "square"});
   fluid.finish();
 
   // [resolution]
@@ -282,7 +293,7 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
     throw SceneError(file, res.line(), "resolution", "give exactly one of particles_per_depth and spacing_m");
   if (by_count) s.spacing_m = s.depth_m / static_cast<double>(res.integer("particles_per_depth", std::nullopt, 2, 100000));
   else s.spacing_m = res.number("spacing_m", std::nullopt, 0, s.depth_m / 2, true);
-  s.smoothing_ratio = res.number("smoothing_ratio", 1.2, 0.5, 3.0);
+  s.smoothing_ratio = res.number("smoothing_ratio", preset.smoothing_ratio, 0.5, 3.0);
   res.finish();
 
   // [wavemaker] (optional; none means a fixed wall at x = 0)
@@ -444,10 +455,11 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   });
 
   // [physics]
-  std::vector<std::string> effects = presets.at(s.preset);
+  std::vector<std::string> effects = preset.effects;
+  s.kernel = preset.kernel == "wendland_c2" ? sph::KernelType::WendlandC2 : sph::KernelType::CubicSpline;
   if (const toml::table* pt = top.table("physics")) {
     Reader ph(*pt, "physics", file, line_of(*pt));
-    const std::string kernel = ph.string("kernel", "cubic_spline", {"cubic_spline", "gaussian", "wendland_c2"});
+    const std::string kernel = ph.string("kernel", preset.kernel, {"cubic_spline", "gaussian", "wendland_c2"});
     s.kernel = kernel == "gaussian"      ? sph::KernelType::Gaussian
                : kernel == "wendland_c2" ? sph::KernelType::WendlandC2
                                          : sph::KernelType::CubicSpline;
@@ -462,8 +474,9 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
         }
         if (!uniq.insert(e).second) ph.fail("effects", "effect \"" + e + "\" is listed twice");
       }
-      if (std::find(effects.begin(), effects.end(), "lennard_jones_wall") == effects.end())
-        ph.fail("effects", "a wall model is required (\"lennard_jones_wall\")");
+      if (std::find(effects.begin(), effects.end(), "lennard_jones_wall") == effects.end() &&
+          std::find(effects.begin(), effects.end(), "dummy_particle_walls") == effects.end())
+        ph.fail("effects", "a wall model is required (\"lennard_jones_wall\" or \"dummy_particle_walls\")");
       if (std::find(effects.begin(), effects.end(), "artificial_viscosity") != effects.end() &&
           std::find(effects.begin(), effects.end(), "laminar_viscosity") != effects.end())
         ph.fail("effects", "artificial_viscosity and laminar_viscosity are exclusive: list one");
@@ -494,6 +507,10 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
       s.lj_strength_m2ps2 = r->optional_number("strength_m2ps2", 0, inf, true);
       r->finish();
     }
+    if (auto r = effect_table("dummy_particle_walls")) {
+      s.wall_no_slip = r->string("slip", "free", {"free", "no_slip"}) == "no_slip";
+      r->finish();
+    }
     if (effect_table("energy")) ph.fail("energy", "the energy effect takes no parameters");
     s.integrator = ph.string("integrator", s.integrator, {"leap_frog", "symplectic"});
     s.mach_factor = ph.number("mach_factor", 10.0, 1.0, 1000.0);
@@ -516,6 +533,7 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   s.density_diffusion = listed("density_diffusion");
   s.gravity = listed("gravity");
   s.lennard_jones_wall = listed("lennard_jones_wall");
+  s.dummy_particle_walls = listed("dummy_particle_walls");
   s.energy = listed("energy");
 
   // [output]

@@ -39,6 +39,20 @@ struct LennardJonesWall {
   }
 };
 
+// Dummy-particle walls with pressure (Adami, Hu & Adams 2012, eqs. 27-28): several layers
+// of wall particles, covering the kernel support, take the pressure extrapolated from the
+// fluid around them,
+//   p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf] / sum_f W_wf,  r_wf = x_w - x_f,
+// (clamped at zero, so walls push and never pull), and the density of that pressure from the
+// Tait EOS. Fluid particles then see them as neighbours in the continuity and momentum
+// equations with the wall's prescribed velocity. Free slip by default; no slip gives the
+// viscous terms the wall velocity 2 v_w - v_hat_w, v_hat_w the Shepard-averaged fluid velocity
+// (Adami et al. eq. 23).
+struct DummyParticleWalls {
+  bool no_slip = false;
+  static constexpr std::string_view name = "dummy_particle_walls";
+};
+
 // Energy equation (thesis eq. for de/dt), for the specific internal energy:
 //   de_i/dt = 1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) v_ij . grad_i W_ij.
 // With the barotropic Tait EOS it feeds back into nothing; it is integrated and reported.

@@ -47,6 +47,10 @@ struct WallParticles {
   std::vector<double> x, y;      // current position [m]
   std::vector<double> vx, vy;    // current velocity [m/s]
   std::vector<std::uint16_t> body;  // index of the rigid wall body it belongs to
+  // Dummy-particle walls only (sized by the solver when the scene uses them): the pressure,
+  // density and p/rho^2 extrapolated from the fluid, and the velocity the viscous terms see.
+  std::vector<double> p, rho, p_over_rho2, c, vx_visc, vy_visc;
+  double mass = 0.0;             // per particle, rho0 x (wall spacing)^2 [kg/m]
   std::size_t size() const { return x.size(); }
   void permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch,
                std::vector<std::uint16_t>& scratch_body);

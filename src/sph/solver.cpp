@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sph/dummy_walls.hpp"
 #include "sph/interaction.hpp"
 #include "sph/kernels.hpp"
 
@@ -36,6 +37,7 @@ std::vector<std::string> PhysicsConfig::effect_names() const {
                    (density_diffusion->variant == DensityDiffusion::Variant::Fourtakas ? " (fourtakas)" : " (molteni_colagrossi)"));
   if (gravity) n.emplace_back(Gravity::name);
   if (lennard_jones_wall) n.emplace_back(LennardJonesWall::name);
+  if (dummy_walls) n.emplace_back(std::string(DummyParticleWalls::name) + (dummy_walls->no_slip ? " (no slip)" : " (free slip)"));
   if (energy) n.emplace_back(EnergyEquation::name);
   if (sponge) n.emplace_back(SpongeLayer::name);
   n.emplace_back(integrator == Integrator::Symplectic ? "symplectic_integrator" : "leap_frog_integrator");
@@ -58,7 +60,8 @@ void FluidParticles::permute(const std::vector<std::uint32_t>& perm, std::vector
 
 void WallParticles::permute(const std::vector<std::uint32_t>& perm, std::vector<double>& scratch,
                             std::vector<std::uint16_t>& scratch_body) {
-  for (auto* v : {&x0, &y0, &x, &y, &vx, &vy}) apply_permutation(*v, perm, scratch);
+  for (auto* v : {&x0, &y0, &x, &y, &vx, &vy, &p, &rho, &p_over_rho2, &c, &vx_visc, &vy_visc})
+    if (!v->empty()) apply_permutation(*v, perm, scratch);
   apply_permutation(body, perm, scratch_body);
 }
 
@@ -78,8 +81,19 @@ Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
   const Box& d = c.domain;
   const double support = kernel_support_ratio(c.kernel) * c.smoothing_length_m;
   fluid_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, support);
-  if (c.lennard_jones_wall && walls_.size() > 0) {
-    wall_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, c.lennard_jones_wall->r0);
+  if (c.dummy_walls) {
+    if (!(walls_.mass > 0)) throw std::invalid_argument("Solver: dummy-particle walls need the wall particles' mass");
+    for (auto* v : {&walls_.p, &walls_.rho, &walls_.p_over_rho2, &walls_.c}) v->assign(walls_.size(), 0.0);
+    if (c.dummy_walls->no_slip) {
+      walls_.vx_visc.assign(walls_.size(), 0.0);
+      walls_.vy_visc.assign(walls_.size(), 0.0);
+    }
+  }
+  if (uses_wall_grid()) {
+    // Cells as large as the widest wall interaction: the LJ cut-off or the kernel support.
+    const double cell = std::max(c.lennard_jones_wall ? c.lennard_jones_wall->r0 : 0.0,
+                                 c.dummy_walls ? support : 0.0);
+    wall_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, cell);
     move_walls(0.0);
     wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
     walls_.permute(perm_, scratch_wall_, scratch_body_);
@@ -100,8 +114,14 @@ void Solver::sort_fluid() {
 void Solver::move_walls(double t) {
   // Each body's motion once, then every particle of it.
   body_state_.assign(motions_.size(), RigidState{});
+  body_ax_.assign(motions_.size(), 0.0);
+  body_ay_.assign(motions_.size(), 0.0);
   for (std::size_t b = 0; b < motions_.size(); ++b)
-    if (motions_[b]) body_state_[b] = motions_[b](t);
+    if (motions_[b]) {
+      body_state_[b] = motions_[b](t);
+      body_ax_[b] = body_state_[b].ax;
+      body_ay_[b] = body_state_[b].ay;
+    }
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     const std::size_t b = walls_.body[k];
     if (b >= motions_.size() || !motions_[b]) continue;
@@ -182,9 +202,22 @@ void Solver::compute_rates(const std::vector<double>& vx, const std::vector<doub
     }
     in.rho_h = rho_h_.data();
   }
+  const double g = config_.gravity ? config_.gravity->g : 0.0;
   auto passes = [&](const auto& W) {
     pairs_ = run_fluid_pass(W, visc, diffusion, fluid_grid_, n, in, out);
     if (config_.energy) energy_pass(W, fluid_grid_, n, in, av, f.de.data());
+    if (config_.dummy_walls && walls_.size() > 0) {
+      const bool no_slip = config_.dummy_walls->no_slip;
+      WallPressureInputs wp{f.x.data(), f.y.data(), vx.data(), vy.data(), rho.data(), f.p.data(), n,
+                            &body_ax_, &body_ay_, g, no_slip};
+      wall_pressure_pass(W, fluid_grid_, eos, wp, walls_);
+      using KW = std::decay_t<decltype(W)>;
+      switch (visc) {
+        case ViscosityModel::Artificial: fluid_wall_pass<KW, ViscosityModel::Artificial>(W, wall_grid_, walls_, n, in, no_slip, out); break;
+        case ViscosityModel::Laminar: fluid_wall_pass<KW, ViscosityModel::Laminar>(W, wall_grid_, walls_, n, in, no_slip, out); break;
+        default: fluid_wall_pass<KW, ViscosityModel::None>(W, wall_grid_, walls_, n, in, no_slip, out); break;
+      }
+    }
   };
   switch (config_.kernel) {
     case KernelType::CubicSpline: passes(CubicSpline(h)); break;
@@ -194,7 +227,6 @@ void Solver::compute_rates(const std::vector<double>& vx, const std::vector<doub
   if (config_.lennard_jones_wall && walls_.size() > 0)
     lennard_jones_pass(*config_.lennard_jones_wall, wall_grid_, walls_, n, f.x.data(),
                        f.y.data(), f.ax.data(), f.ay.data());
-  const double g = config_.gravity ? config_.gravity->g : 0.0;
   double a2max = 0, v2max = 0, cmax = 0;
 #pragma omp parallel for schedule(static) reduction(max : a2max, v2max, cmax)
   for (std::size_t i = 0; i < n; ++i) {
@@ -228,7 +260,7 @@ TimeStepInfo Solver::time_step_bound() const {
 void Solver::move_walls_to(double t) {
   if (!walls_move_) return;
   move_walls(t);
-  if (config_.lennard_jones_wall && walls_.size() > 0) {
+  if (uses_wall_grid()) {
     wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
     walls_.permute(perm_, scratch_wall_, scratch_body_);
   }

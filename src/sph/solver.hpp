@@ -44,6 +44,7 @@ struct PhysicsConfig {
   std::optional<DensityDiffusion> density_diffusion;
   std::optional<SpongeLayer> sponge;
   std::optional<LennardJonesWall> lennard_jones_wall;
+  std::optional<DummyParticleWalls> dummy_walls;  // needs wall layers covering the support
   bool energy = false;              // integrate the energy equation
   Integrator integrator = Integrator::LeapFrog;
   TimeStepControl time_step;
@@ -55,7 +56,7 @@ struct PhysicsConfig {
 };
 
 // Prescribed rigid motion of a wall body: displacement from rest and velocity at time t.
-struct RigidState { double dx = 0, dy = 0, vx = 0, vy = 0; };
+struct RigidState { double dx = 0, dy = 0, vx = 0, vy = 0, ax = 0, ay = 0; };
 using BodyMotion = std::function<RigidState(double t)>;
 
 struct TimeStepInfo {
@@ -112,6 +113,9 @@ class Solver {
   void compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
                      const std::vector<double>& rho);
   void check_health();
+  bool uses_wall_grid() const {
+    return (config_.lennard_jones_wall || config_.dummy_walls) && walls_.size() > 0;
+  }
   double damping_timescale_s_ = 0;  // > 0 only while settling
 
   PhysicsConfig config_;
@@ -132,6 +136,7 @@ class Solver {
   std::vector<std::uint32_t> scratch_id_;
   std::vector<std::uint16_t> scratch_body_;
   std::vector<RigidState> body_state_;  // each wall body's motion at the time being set
+  std::vector<double> body_ax_, body_ay_;  // and its acceleration (dummy-particle walls)
   double time_ = 0;
   long steps_ = 0;
   long settle_steps_ = 0;

@@ -1,5 +1,5 @@
 // The wave-decay study (issue 4): how fast regular waves lose height along a long flat
-// flume, for the thesis preset and candidate modern configurations, at three resolutions;
+// flume, for the thesis preset and the modern preset, at three resolutions;
 // what each costs. Base scenes: studies/wave-decay/base.toml (13 L, gauges 1L..10L) and
 // quick.toml (7 L, gauges 1L..4L, coarser) for CI-sized runs.
 #include <gnuplot-iostream.h>
@@ -23,50 +23,18 @@ namespace {
 struct Config { std::string label, short_label; std::vector<std::string> sets; };
 
 const std::vector<Config> configs{
-    {"thesis preset", "thesis", {}},
-    {"candidate: Wendland C2 h=1.6dx, alpha 0.01, Fourtakas delta 0.1", "candidate",
-     {"physics.kernel=wendland_c2", "resolution.smoothing_ratio=1.6",
-      "physics.effects=[\"artificial_viscosity\",\"density_diffusion\",\"gravity\",\"lennard_jones_wall\"]",
-      "physics.artificial_viscosity.alpha=0.01"}},
+    {"thesis preset", "thesis", {"scene.preset=\"thesis\""}},
+    {"modern preset", "modern", {"scene.preset=\"modern\""}},
 };
 
-struct Decay {
-  std::vector<double> x, H, phase;
-  double decay_per_L = 0, H1_ratio = 0, celerity_error = 0;
-  bool ok = false;
-};
+using Decay = flume::WaveDecay;
 
 Decay analyse(const CaseResult& r) {
-  Decay d;
-  if (!r.run.health.ok) return d;
-  const auto w = waves::dispersion(r.spec.depth_m, r.spec.wavemaker.period_s, r.spec.g_mps2);
-  double prev_phase = 0;
-  for (std::size_t k = 0; k < r.spec.gauges.size(); ++k) {
-    const auto h = flume::steady_wave_height(r.spec, k, r.t, r.eta[k]);
-    if (!h || h->periods < 2) continue;
-    const auto an = waves::harmonic_analysis(r.t, r.eta[k], r.spec.wavemaker.period_s, h->t_from_s, h->t_to_s, 3);
-    // Unwrap the phase along x: it grows by about k dx from gauge to gauge.
-    double ph = an.phase[0];
-    if (!d.x.empty()) {
-      const double expect = prev_phase + w.k * (h->x_m - d.x.back());
-      ph += 2 * std::numbers::pi * std::round((expect - ph) / (2 * std::numbers::pi));
-    }
-    prev_phase = ph;
-    d.x.push_back(h->x_m);
-    d.H.push_back(h->height_m);
-    d.phase.push_back(ph);
-    if (std::abs(h->x_m - w.wavelength_m) < 1e-6 * w.wavelength_m + 1e-9) d.H1_ratio = h->ratio;
-  }
-  if (d.x.size() < 3) return d;
-  const double kappa = waves::exponential_decay_fit(d.x, d.H).kappa;  // H = H0 exp(-kappa x)
-  const double k_sph = waves::least_squares_line(d.x, d.phase).slope;  // phase = k x + const
-  d.decay_per_L = 100.0 * (1.0 - std::exp(-kappa * w.wavelength_m));
-  d.celerity_error = 100.0 * (w.k / k_sph - 1.0);
-  d.ok = true;
-  return d;
+  if (!r.run.health.ok) return {};
+  return flume::wave_decay(r.spec, r.t, r.eta);
 }
 
-// Colour families per configuration (blues: thesis; reds: candidate), darker = finer.
+// Colour families per configuration (blues: thesis; reds: modern), darker = finer.
 std::string colour(std::size_t config, std::size_t resolution, std::size_t resolutions) {
   static const char* family[2][3] = {{"#9fc3ff", "#4f8fef", "#1f4f9f"}, {"#ffb090", "#f07040", "#b03000"}};
   const std::size_t r = resolutions <= 1 ? 2 : resolution * 2 / (resolutions - 1);
@@ -103,7 +71,7 @@ void plot(const std::string& dir, const std::vector<CaseResult>& res, const std:
         if (dec[k].ok) gp << ", '-' with points pt 7 ps 1.5 lc rgb '" << colours_of(k) << "' title '" << res[k].c.label << "'";
       gp << "\n";
       for (std::size_t k = 0; k < res.size(); ++k)
-        if (dec[k].ok) gp.send1d(std::vector<std::pair<double, double>>{{res[k].run.wall_time_s, dec[k].decay_per_L}});
+        if (dec[k].ok) gp.send1d(std::vector<std::pair<double, double>>{{res[k].run.wall_time_s, dec[k].decay_percent_per_L}});
     }
   }
 }
@@ -113,7 +81,7 @@ void plot(const std::string& dir, const std::vector<CaseResult>& res, const std:
 Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string base = quick ? "studies/wave-decay/quick.toml" : "studies/wave-decay/base.toml";
-  const std::vector<int> rows = quick ? std::vector<int>{8, 12} : std::vector<int>{10, 14, 20};
+  const std::vector<int> rows = quick ? std::vector<int>{10, 14} : std::vector<int>{10, 14, 20};
   std::vector<Case> cases;
   for (const Config& c : configs)
     for (int n : rows) {
@@ -121,7 +89,14 @@ Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
       k.overrides.push_back("resolution.particles_per_depth=" + std::to_string(n));
       cases.push_back(k);
     }
-  const auto res = run_sweep(base, cases, jobs);
+  // Run the finest (longest) cases first, so the parallel jobs end together.
+  std::vector<std::size_t> order(cases.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = (rows.size() - 1 - k / configs.size()) + rows.size() * (k % configs.size());
+  std::vector<Case> sorted;
+  for (std::size_t k : order) sorted.push_back(cases[k]);
+  auto res_sorted = run_sweep(base, sorted, jobs);
+  std::vector<CaseResult> res(cases.size());
+  for (std::size_t k = 0; k < order.size(); ++k) res[order[k]] = std::move(res_sorted[k]);
   std::vector<Decay> dec;
   for (const auto& r : res) dec.push_back(analyse(r));
   const auto& spec = res.front().spec;
@@ -143,18 +118,18 @@ Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
       csv.out() << '"' << r.c.label << "\"," << r.spec.depth_m / r.spec.spacing_m << "," << d.x[g] << ","
                 << d.x[g] / w.wavelength_m << "," << d.H[g] << "," << d.H[g] / HB << "\n";
     sum.out() << '"' << r.c.label << "\"," << (r.run.health.ok ? "ok" : "unstable") << "," << r.particles << ","
-              << r.run.steps << "," << r.run.wall_time_s << "," << d.decay_per_L << "," << d.H1_ratio << ","
-              << d.celerity_error << "\n";
+              << r.run.steps << "," << r.run.wall_time_s << "," << d.decay_percent_per_L << "," << d.H1_over_biesel << ","
+              << d.celerity_error_percent << "\n";
     if (!r.run.health.ok) {
       v.metrics.push_back({"stable: " + r.c.label, 0, "the run finishes (" + r.run.health.detail + ")", 1, false, ""});
       continue;
     }
-    v.metrics.push_back({"decay per wavelength, " + r.c.label, d.decay_per_L, "goal of issue 4: at most 1 % per wavelength",
-                         1.0, d.ok && d.decay_per_L <= 1.0, "%/L"});
-    v.metrics.push_back({"height at 1L / Biesel - 1, " + r.c.label, 100 * (d.H1_ratio - 1),
-                         "Biesel piston transfer function", 5.0, d.ok && std::abs(d.H1_ratio - 1) <= 0.05, "%"});
-    v.metrics.push_back({"celerity error, " + r.c.label, d.celerity_error, "linear dispersion relation", 2.0,
-                         d.ok && std::abs(d.celerity_error) <= 2.0, "%"});
+    v.metrics.push_back({"decay per wavelength, " + r.c.label, d.decay_percent_per_L, "goal of issue 4: at most 1 % per wavelength",
+                         1.0, d.ok && d.decay_percent_per_L <= 1.0, "%/L"});
+    v.metrics.push_back({"height at 1L / Biesel - 1, " + r.c.label, 100 * (d.H1_over_biesel - 1),
+                         "Biesel piston transfer function", 5.0, d.ok && std::abs(d.H1_over_biesel - 1) <= 0.05, "%"});
+    v.metrics.push_back({"celerity error, " + r.c.label, d.celerity_error_percent, "linear dispersion relation", 2.0,
+                         d.ok && std::abs(d.celerity_error_percent) <= 2.0, "%"});
   }
   csv.commit();
   sum.commit();
@@ -165,8 +140,8 @@ Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
     double best = 1e9, cost = 0;
     std::string which;
     for (std::size_t k = 0; k < res.size(); ++k)
-      if (res[k].c.label.rfind(c.label, 0) == 0 && dec[k].ok && dec[k].decay_per_L < best) {
-        best = dec[k].decay_per_L;
+      if (res[k].c.label.rfind(c.label, 0) == 0 && dec[k].ok && dec[k].decay_percent_per_L < best) {
+        best = dec[k].decay_percent_per_L;
         cost = res[k].run.wall_time_s;
         which = res[k].c.label;
       }
@@ -192,11 +167,12 @@ Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
       << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{lrrrr}\\toprule\n"
          "case & decay [\\%/$L$] & $H(L)/H_B$ & celerity err.\\ [\\%] & wall time [s] \\\\\\midrule\n";
   for (std::size_t k = 0; k < res.size(); ++k)
-    tex << configs[k / rows.size()].short_label << ", " << rows[k % rows.size()] << " per depth & " << dec[k].decay_per_L << " & " << dec[k].H1_ratio << " & " << dec[k].celerity_error
+    tex << configs[k / rows.size()].short_label << ", " << rows[k % rows.size()] << " per depth & " << dec[k].decay_percent_per_L << " & " << dec[k].H1_over_biesel << " & " << dec[k].celerity_error_percent
         << " & " << res[k].run.wall_time_s << " \\\\\n";
   tex << "\\bottomrule\\end{tabular}\n\\caption{Wave decay, height at one wavelength and celerity error for each "
-         "configuration and resolution (particles per depth). Thesis: the thesis preset; candidate: Wendland C2 "
-         "kernel with $h = 1.6\\,\\Delta x$, $\\alpha = 0.01$, Fourtakas density diffusion $\\delta = 0.1$.}\n\\end{table}\n"
+         "configuration and resolution (particles per depth). Thesis: the thesis preset (cubic spline, $h = 1.2\\,\\Delta x$, "
+         "$\\alpha = 0.1$, Lennard-Jones walls); modern: the modern preset (Wendland C2, $h = 2\\,\\Delta x$, laminar "
+         "viscosity, Fourtakas density diffusion $\\delta = 0.1$, dummy-particle walls, square lattice).}\n\\end{table}\n"
       << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/wave-decay/amplitude.pdf}\n"
          "\\caption{Wave height along the flume against Biesel's.}\\end{figure}\n"
       << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.7\\textwidth]{studies/wave-decay/decay_cost.pdf}\n"

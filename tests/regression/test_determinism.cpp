@@ -42,7 +42,9 @@ name = "b"
 x = 3.0
 [physics]
 kernel = "wendland_c2"
-effects = ["artificial_viscosity", "density_diffusion", "gravity", "lennard_jones_wall", "energy"]
+effects = ["artificial_viscosity", "density_diffusion", "gravity", "lennard_jones_wall", "dummy_particle_walls", "energy"]
+[physics.dummy_particle_walls]
+slip = "no_slip"
 [output]
 frame_interval_s = 0
 )";

@@ -1,0 +1,46 @@
+// The wave-decay study's short form, as CI runs it (issue 4): the quick scene of
+// studies/wave-decay (kh = 1, H/L = 0.02, gauges every half wavelength from 1 L to 4 L, a
+// sponge at the end) with the modern preset at 10 particles per depth (about a minute on
+// 2 cores). Bounds, from the full study's measurements at this resolution: decay at most
+// 8 % per wavelength (measured 6.5 %; the thesis preset decays by 50 % per wavelength here),
+// height at 1 L within 5 % of Biesel, celerity within 2 % of the dispersion relation, and a
+// monotone fall of height along the flume (no growing noise).
+#define BOOST_TEST_MODULE wave_decay_short
+#include <boost/test/unit_test.hpp>
+
+#include "flume/simulation.hpp"
+#include "flume/wave_heights.hpp"
+#include "io/scene.hpp"
+
+namespace {
+struct Recorder : flume::RunObserver {
+  std::vector<double> t;
+  std::vector<std::vector<double>> eta;
+  void on_gauges(const flume::Flume& f) override {
+    t.push_back(f.solver().time());
+    const auto e = f.gauge_elevations();
+    eta.resize(e.size());
+    for (std::size_t k = 0; k < e.size(); ++k) eta[k].push_back(e[k]);
+  }
+};
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(modern_preset_wave_decays_less_than_eight_percent_per_wavelength) {
+  const auto spec = io::load_scene(SPHFLUME_SOURCE_DIR "/studies/wave-decay/quick.toml",
+                                   {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"});
+  flume::Flume fl(spec);
+  Recorder rec;
+  const auto res = flume::run(fl, flume::schedule_of(spec), rec);
+  BOOST_REQUIRE_MESSAGE(res.health.ok, res.health.detail);
+  BOOST_TEST(res.max_wall_penetrations == 0);
+  const auto d = flume::wave_decay(spec, rec.t, rec.eta);
+  BOOST_REQUIRE(d.ok);
+  BOOST_REQUIRE(d.x.size() == spec.gauges.size());
+  BOOST_TEST_MESSAGE("decay " << d.decay_percent_per_L << " %/L, H(1L)/Biesel " << d.H1_over_biesel
+                              << ", celerity error " << d.celerity_error_percent << " %");
+  BOOST_TEST(d.decay_percent_per_L <= 8.0);
+  BOOST_TEST(d.decay_percent_per_L > 0.0);
+  BOOST_TEST(std::abs(d.H1_over_biesel - 1.0) <= 0.05);
+  BOOST_TEST(std::abs(d.celerity_error_percent) <= 2.0);
+  for (std::size_t k = 1; k < d.H.size(); ++k) BOOST_TEST(d.H[k] < d.H[k - 1] * 1.01, "height grows at x = " << d.x[k]);
+}
