@@ -183,6 +183,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     dd.still_level_m = d;
     cfg.density_diffusion = dd;
   }
+  if (spec_.particle_shifting) cfg.shifting = sph::ParticleShifting{spec_.shifting_A, spec_.shifting_surface_threshold};
   if (spec_.dummy_particle_walls) cfg.dummy_walls = sph::DummyParticleWalls{spec_.wall_no_slip};
   if (spec_.lennard_jones_wall) {
     sph::LennardJonesWall lj;

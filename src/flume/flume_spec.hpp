@@ -90,6 +90,8 @@ struct FlumeSpec {
   std::optional<double> lj_strength_m2ps2;  // D; default 5 g depth
   bool dummy_particle_walls = false;  // Adami et al. (2012) walls with pressure, several layers
   bool wall_no_slip = false;          // their viscous condition; free slip by default
+  bool particle_shifting = false;     // Lind et al. (2012) with Skillen et al. (2013)'s coefficient
+  double shifting_A = 2.0, shifting_surface_threshold = 1.5;
   bool energy = false;
   double mach_factor = 10.0;       // c0 = mach_factor x max(sqrt(g d), paddle speed)
   std::optional<double> sound_speed_mps;  // overrides the rule above

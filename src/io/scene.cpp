@@ -233,7 +233,7 @@ std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, c
 }
 
 const std::vector<std::string> known_effects{"artificial_viscosity", "laminar_viscosity", "density_diffusion",
-                                             "gravity", "lennard_jones_wall", "dummy_particle_walls", "energy"};
+                                             "gravity", "lennard_jones_wall", "dummy_particle_walls", "particle_shifting", "energy"};
 // A preset is the default of every physics choice; a scene's own keys override each one.
 struct Preset {
   std::vector<std::string> effects;
@@ -511,6 +511,11 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
       s.wall_no_slip = r->string("slip", "free", {"free", "no_slip"}) == "no_slip";
       r->finish();
     }
+    if (auto r = effect_table("particle_shifting")) {
+      s.shifting_A = r->number("A", s.shifting_A, 0, 100);
+      s.shifting_surface_threshold = r->number("surface_threshold", s.shifting_surface_threshold, 0, 2);
+      r->finish();
+    }
     if (effect_table("energy")) ph.fail("energy", "the energy effect takes no parameters");
     s.integrator = ph.string("integrator", s.integrator, {"leap_frog", "symplectic"});
     s.mach_factor = ph.number("mach_factor", 10.0, 1.0, 1000.0);
@@ -534,6 +539,7 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   s.gravity = listed("gravity");
   s.lennard_jones_wall = listed("lennard_jones_wall");
   s.dummy_particle_walls = listed("dummy_particle_walls");
+  s.particle_shifting = listed("particle_shifting");
   s.energy = listed("energy");
 
   // [output]

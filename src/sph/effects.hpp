@@ -53,6 +53,18 @@ struct DummyParticleWalls {
   static constexpr std::string_view name = "dummy_particle_walls";
 };
 
+// Particle shifting (Lind, Xu, Stansby & Rogers 2012, eq. 13, with the coefficient of Skillen
+// et al. 2013): after each step every particle moves by
+//   dr_i = -A h |v_i| dt grad C_i,   grad C_i = sum_j V_j grad_i W_ij  (fluid and wall particles),
+// towards lower particle concentration, which keeps the distribution regular. Particles at the
+// free surface (divergence of position sum_j V_j r_ji . grad_i W_ij below surface_threshold;
+// 2 inside the fluid in 2-D) are not shifted, so the surface is not smeared out.
+struct ParticleShifting {
+  double A = 2.0;                  // [-]
+  double surface_threshold = 1.5;  // [-]
+  static constexpr std::string_view name = "particle_shifting";
+};
+
 // Energy equation (thesis eq. for de/dt), for the specific internal energy:
 //   de_i/dt = 1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) v_ij . grad_i W_ij.
 // With the barotropic Tait EOS it feeds back into nothing; it is integrated and reported.

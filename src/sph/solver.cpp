@@ -40,6 +40,7 @@ std::vector<std::string> PhysicsConfig::effect_names() const {
   if (dummy_walls) n.emplace_back(std::string(DummyParticleWalls::name) + (dummy_walls->no_slip ? " (no slip)" : " (free slip)"));
   if (energy) n.emplace_back(EnergyEquation::name);
   if (sponge) n.emplace_back(SpongeLayer::name);
+  if (shifting) n.emplace_back(ParticleShifting::name);
   n.emplace_back(integrator == Integrator::Symplectic ? "symplectic_integrator" : "leap_frog_integrator");
   return n;
 }
@@ -376,6 +377,7 @@ const Health& Solver::step(double dt_limit) {
       }
     }
   }
+  if (config_.shifting) shift_particles(dt);
   if (damping_timescale_s_ > 0) {
     const double damp = std::exp(-dt / damping_timescale_s_);
 #pragma omp parallel for schedule(static)
@@ -401,6 +403,55 @@ const Health& Solver::settle(double duration_s, double timescale_s) {
     steps_ = 0;
   }
   return health_;
+}
+
+// Particle shifting (effects.hpp): the shift of every particle from the same positions, then
+// all moved at once; the cell order stays valid (a shift is a fraction of a spacing).
+void Solver::shift_particles(double dt) {
+  auto& f = fluid_;
+  const std::size_t n = f.size();
+  const ParticleShifting& sh = *config_.shifting;
+  const double h = config_.smoothing_length_m;
+  shift_x_.resize(n);
+  shift_y_.resize(n);
+  const bool walls = config_.dummy_walls.has_value() && walls_.size() > 0;
+  auto pass = [&](const auto& W) {
+    const double support2 = W.support() * W.support();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xi = f.x[i], yi = f.y[i];
+      double gx = 0, gy = 0, div = 0;
+      auto add = [&](double rx, double ry, double V) {
+        const double r2 = rx * rx + ry * ry;
+        if (r2 >= support2 || r2 <= 0.0) return;
+        const double F = W.grad_over_r_inside(std::sqrt(r2));  // grad_i W = F r_ij
+        gx += V * F * rx;
+        gy += V * F * ry;
+        div -= V * F * r2;  // sum V_j r_ji . grad_i W_ij
+      };
+      fluid_grid_.for_each_candidate_range(xi, yi, [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t j = b; j < e; ++j) add(xi - f.x[j], yi - f.y[j], f.mass / f.rho[j]);
+      });
+      if (walls)
+        wall_grid_.for_each_candidate_range(xi, yi, [&](std::uint32_t b, std::uint32_t e) {
+          for (std::uint32_t k = b; k < e; ++k) add(xi - walls_.x[k], yi - walls_.y[k], walls_.mass / walls_.rho[k]);
+        });
+      const double speed = std::sqrt(f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
+      const double D = div < sh.surface_threshold ? 0.0 : sh.A * h * speed * dt;
+      shift_x_[i] = -D * gx;
+      shift_y_[i] = -D * gy;
+    }
+  };
+  switch (config_.kernel) {
+    case KernelType::CubicSpline: pass(CubicSpline(h)); break;
+    case KernelType::Gaussian: pass(Gaussian(h)); break;
+    case KernelType::WendlandC2: pass(WendlandC2(h)); break;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.x[i] += shift_x_[i];
+    f.y[i] += shift_y_[i];
+  }
 }
 
 void Solver::check_health() {

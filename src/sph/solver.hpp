@@ -45,6 +45,7 @@ struct PhysicsConfig {
   std::optional<SpongeLayer> sponge;
   std::optional<LennardJonesWall> lennard_jones_wall;
   std::optional<DummyParticleWalls> dummy_walls;  // needs wall layers covering the support
+  std::optional<ParticleShifting> shifting;
   bool energy = false;              // integrate the energy equation
   Integrator integrator = Integrator::LeapFrog;
   TimeStepControl time_step;
@@ -113,6 +114,7 @@ class Solver {
   void compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
                      const std::vector<double>& rho);
   void check_health();
+  void shift_particles(double dt);
   bool uses_wall_grid() const {
     return (config_.lennard_jones_wall || config_.dummy_walls) && walls_.size() > 0;
   }
@@ -125,7 +127,7 @@ class Solver {
   bool walls_move_ = false;
   NeighbourGrid fluid_grid_, wall_grid_;
   // Scratch (not state): predicted velocity and density, per-particle max |mu_ij|.
-  std::vector<double> vx_pred_, vy_pred_, rho_pred_, mu_max_, rho_h_;
+  std::vector<double> vx_pred_, vy_pred_, rho_pred_, mu_max_, rho_h_, shift_x_, shift_y_;
   // The hydrostatic density profile of the Fourtakas diffusion, tabulated once over the domain's
   // height (spacing 1e-3 dx, linear interpolation: relative error below 1e-12), so a step does
   // not pay a pow() per particle.

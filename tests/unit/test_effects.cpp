@@ -110,3 +110,50 @@ BOOST_AUTO_TEST_CASE(sponge_relaxes_velocity_only_in_its_zone) {
   BOOST_TEST(cfg.sponge->sigma(2.0) == 5.0);
   BOOST_TEST(std::abs(cfg.sponge->sigma(1.5) - 2.5) < 1e-12);
 }
+
+BOOST_AUTO_TEST_CASE(shifting_moves_a_displaced_particle_back_and_leaves_the_rest) {
+  // A square block in uniform motion with its centre particle displaced by 0.2 dx: one step
+  // with particle shifting (Lind et al. 2012) moves that particle back towards its lattice
+  // site, relative to the same step without shifting; a particle of the regular interior far
+  // from it moves by less than 1e-3 of that; the block's edge (free surface) is not shifted.
+  const double dx = 0.02;
+  const int nx = 30;
+  sph::FluidParticles f;
+  f.resize(nx * nx, false);
+  f.mass = 1000.0 * dx * dx;
+  const std::size_t centre = static_cast<std::size_t>(15 * nx + 15), far = static_cast<std::size_t>(5 * nx + 5);
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < nx; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i * nx + j);
+      f.x[k] = (i + 0.5) * dx; f.y[k] = (j + 0.5) * dx;
+      f.vx[k] = 0.1; f.vy[k] = 0; f.rho[k] = 1000.0; f.id[k] = static_cast<std::uint32_t>(k);
+    }
+  f.x[centre] += 0.2 * dx;
+  f.y[centre] += 0.1 * dx;
+  sph::PhysicsConfig cfg;
+  cfg.kernel = sph::KernelType::WendlandC2;
+  cfg.spacing_m = dx;
+  cfg.smoothing_length_m = 2.0 * dx;
+  cfg.eos.c0 = 10.0;
+  cfg.domain = {-0.5, -0.5, 1.5, 1.5};
+  auto after_one_step = [&](bool shifting) {
+    sph::PhysicsConfig c = cfg;
+    if (shifting) c.shifting = sph::ParticleShifting{};
+    sph::Solver s(c, f, sph::WallParticles{}, {});
+    s.step();
+    std::vector<double> x(f.size()), y(f.size());
+    for (std::size_t k = 0; k < f.size(); ++k) { x[s.fluid().id[k]] = s.fluid().x[k]; y[s.fluid().id[k]] = s.fluid().y[k]; }
+    return std::pair{x, y};
+  };
+  const auto [x0, y0] = after_one_step(false);
+  const auto [x1, y1] = after_one_step(true);
+  const double sx = x1[centre] - x0[centre], sy = y1[centre] - y0[centre];
+  BOOST_TEST_MESSAGE("shift of the displaced particle (" << sx << ", " << sy << ") m");
+  BOOST_TEST(sx < 0.0);  // back towards its site, against the displacement (+0.2 dx, +0.1 dx)
+  BOOST_TEST(sy < 0.0);
+  BOOST_TEST(std::hypot(sx, sy) > 1e-7);
+  BOOST_TEST(std::hypot(x1[far] - x0[far], y1[far] - y0[far]) < 1e-3 * std::hypot(sx, sy));
+  const std::size_t edge = static_cast<std::size_t>(15 * nx + 0), corner = 0;
+  BOOST_TEST(x1[edge] == x0[edge]);
+  BOOST_TEST(y1[corner] == y0[corner]);
+}
