@@ -159,7 +159,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
       sample_polyline(ring, ws, true, pts);
       // Below the bed surface the bed's own layers are the wall already.
       for (const Point& p : pts)
-        if (k == 0 || p.y > interpolate_bed(spec_.bed, p.x) - 0.5 * dx + 0.5 * ws) walls.add(p.x, p.y, 0);
+        if (p.y > interpolate_bed(spec_.bed, p.x) - 0.5 * dx + 0.5 * ws) walls.add(p.x, p.y, 0);
     }
   }
 

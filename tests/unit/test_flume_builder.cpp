@@ -95,3 +95,50 @@ BOOST_AUTO_TEST_CASE(piston_motion_and_trajectory) {
   BOOST_TEST(tm(5.0).vx == 0.0);
   fs::remove_all(dir);
 }
+
+BOOST_AUTO_TEST_CASE(dummy_particle_wall_layers) {
+  // The modern preset's dummy-particle walls: with h = 2 dx (support 4 dx) four layers spaced
+  // dx behind the bed, the paddle and the far wall, starting half a spacing outside the solid
+  // surface, every one a lattice point (no duplicates), mass rho0 dx^2; an obstacle gets its
+  // own inner layers and none below the bed's.
+  const auto spec = io::parse_scene(R"(
+[scene]
+name = "layers"
+duration_s = 1.0
+preset = "modern"
+[fluid]
+depth_m = 0.4
+[resolution]
+particles_per_depth = 10
+[tank]
+length_m = 3.0
+[[obstacle]]
+x_m = 1.5
+width_m = 0.6
+height_m = 0.2
+)", "layers.toml");
+  const flume::Flume fl(spec);
+  BOOST_TEST(fl.wall_layers() == 4);
+  const auto& w = fl.solver().walls();
+  const double dx = spec.spacing_m, L = spec.length_m;
+  BOOST_TEST(std::abs(w.mass - 1000.0 * dx * dx) < 1e-12);
+  int bed_column = 0, far_row = 0, paddle_row = 0, obstacle_inner = 0;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    for (std::size_t m = k + 1; m < w.size(); ++m)
+      BOOST_TEST(std::hypot(w.x[k] - w.x[m], w.y[k] - w.y[m]) > 0.5 * dx, "(" << w.x[k] << ", " << w.y[k] << ") and (" << w.x[m] << ", " << w.y[m] << ")");
+    if (std::abs(w.x[k] - (L + 0.5 * dx - 60 * dx)) < 1e-9 && w.y[k] < 0) {  // a column of the bed lattice
+      ++bed_column;
+      const double layer = (-w.y[k] - 0.5 * dx) / dx;  // 0, 1, 2, 3
+      BOOST_TEST(std::abs(layer - std::round(layer)) < 1e-9);
+    }
+    if (std::abs(w.y[k] - (-0.5 * dx + 3 * dx)) < 1e-9) {
+      far_row += w.x[k] > L;
+      paddle_row += w.x[k] < 0;
+    }
+    obstacle_inner += w.x[k] > 1.2 + 1.5 * dx && w.x[k] < 1.8 - 1.5 * dx && w.y[k] > 1.5 * dx && w.y[k] < 0.2 - 1.5 * dx;
+  }
+  BOOST_TEST(bed_column == 4);
+  BOOST_TEST(far_row == 4);
+  BOOST_TEST(paddle_row == 4);
+  BOOST_TEST(obstacle_inner > 0);
+}
