@@ -22,11 +22,19 @@ struct WavemakerSpec {
 };
 
 // Absorber at the far end. "none": a plain wall (the thesis's "no treatment"). "sponge": a
-// velocity-relaxation zone over the last length_m of the tank.
+// velocity-relaxation zone over the last length_m of the tank. The thesis's open-boundary
+// structures, fixed wall particles filling a zone from start_m to start_m + length_m, from
+// below the bed to the top of the walls (README "Open-boundary structures"):
+//   "vertical_plates":   vertical columns of wall particles (spaced dx) every spacing x dx in x;
+//   "horizontal_plates": horizontal rows of wall particles (spaced dx) every spacing x dx in y;
+//   "lattice":           single wall particles on a square lattice of side spacing x dx.
 struct AbsorberSpec {
   std::string type = "none";
   double length_m = 0;
-  double strength_per_s = 0;  // sigma_max
+  double strength_per_s = 0;  // sigma_max (sponge)
+  int spacing = 3;            // structure spacing in particle spacings
+  double start_m = 0;         // structure zone start (default: length_m before the far wall)
+  bool is_structure() const { return type == "vertical_plates" || type == "horizontal_plates" || type == "lattice"; }
 };
 
 struct ObstacleSpec {

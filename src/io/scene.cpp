@@ -365,7 +365,15 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   // [absorber] (optional)
   if (const toml::table* at = top.table("absorber")) {
     Reader ab(*at, "absorber", file, line_of(*at));
-    s.absorber.type = ab.string("type", std::nullopt, {"none", "sponge"});
+    s.absorber.type = ab.string("type", std::nullopt, {"none", "sponge", "vertical_plates", "horizontal_plates", "lattice"});
+    if (s.absorber.is_structure()) {
+      s.absorber.length_m = ab.number("length_m", std::nullopt, 0, 0.9 * s.length_m, true);
+      s.absorber.spacing = static_cast<int>(ab.integer("spacing", 3, 2, 100));
+      s.absorber.start_m = ab.number("start_m", s.length_m - s.absorber.length_m, 0.1 * s.length_m, s.length_m);
+      if (s.absorber.start_m + s.absorber.length_m > s.length_m * (1 + 1e-12))
+        ab.fail("length_m", "the structure zone [start_m, start_m + length_m] must end inside the tank (at most " +
+                                std::to_string(s.length_m) + " m)");
+    }
     if (s.absorber.type == "sponge") {
       s.absorber.length_m = ab.number("length_m", std::nullopt, 0, 0.5 * s.length_m, true);
       const double w = s.wavemaker.period_s > 0 ? 2.0 * 3.141592653589793 / s.wavemaker.period_s : 0.0;
