@@ -43,6 +43,7 @@ add_library(sphflume_core STATIC
   src/studies/study.cpp
   src/studies/registry.cpp
   src/studies/wave_decay.cpp
+  src/studies/open_boundary.cpp
 )
 target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl

@@ -4,7 +4,8 @@ BUILD   ?= build
 OUT     ?= out
 JOBS    ?= $(shell nproc)
 SPHFLUME = $(BUILD)/sphflume
-STUDIES  = $(patsubst studies/%/,%,$(sort $(dir $(wildcard studies/*/base.toml))))
+# The studies `sphflume study --list` knows (src/studies/registry.cpp); their base scenes are under studies/.
+STUDIES  = wave-decay open-boundary-type open-boundary-spacing open-boundary-length
 
 .PHONY: all deps build demo test bench report studies clean help $(addprefix study-,$(STUDIES))
 

@@ -1,0 +1,336 @@
+// The open-boundary studies (issue 5, thesis sec. III.1): how well each absorber at the far
+// end absorbs thesis case 1 (d = 0.8 m, T = 2 s, stroke 0.1 m).
+//   open-boundary-type:    no treatment, vertical plates, horizontal plates, lattice, sponge;
+//   open-boundary-spacing: vertical plates every 2, 3, 4 particle spacings;
+//   open-boundary-length:  vertical plates over 0.5 L to 2 L.
+// Base scene: studies/open-boundary/base.toml. Each case is run with the thesis preset at the
+// thesis's 10 particles per depth; the type study also with the modern preset.
+//
+// The absorber's reflection coefficient. Three gauges (4.5 L, 4.6 L, 4.75 L: Mansard & Funke's
+// spacing rule x12 = L/10, x13 = L/4) lie between the paddle and the zone, which starts at
+// 5.5 L. Their window opens when the wave reflected at the far end of the zone has passed the
+// first gauge, one period after the ramp (ramp + T + (2 x_end - x_1) / c_g), and closes when
+// the wave reflected by the zone's front and re-reflected by the paddle reaches it
+// ((2 x_s + x_1) / c_g); whole periods only. The scheme's own decay along the flume makes the
+// reflected wave lose height between the zone and the gauges, so Kr is also given corrected
+// for it: Kr exp(2 kappa (x_s - x_c)), kappa fitted on the incident wave alone at three
+// upstream gauges (1.5 L, 2.5 L, 3.5 L), each in its window before any reflection arrives.
+#include <gnuplot-iostream.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "flume/flume.hpp"
+#include "io/outputs.hpp"
+#include "io/scene.hpp"
+#include "io/plots.hpp"
+#include "studies/study.hpp"
+#include "waves/dispersion.hpp"
+#include "waves/harmonics.hpp"
+#include "waves/reflection.hpp"
+
+namespace studies {
+namespace {
+
+struct Absorber {
+  std::string label, type;
+  int spacing = 3;
+  double length_L = 1.0;  // zone length in wavelengths
+};
+
+struct Form { std::string label; std::vector<std::string> sets; };
+const Form thesis_form{"thesis preset, 10 per depth", {"scene.preset=\"thesis\"", "resolution.particles_per_depth=10"}};
+const Form modern_form{"modern preset, 10 per depth", {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"}};
+
+// Positions in wavelengths (see the header).
+constexpr double zone_start_L = 5.5;
+const std::vector<double> upstream_L{1.5, 2.5, 3.5}, separation_L{4.5, 4.6, 4.75};
+
+struct Outcome {
+  bool ok = false;
+  std::string why;                 // when not ok
+  double Kr = 0, Kr_corrected = 0, decay_per_L = 0, steadiness = 0;
+  double t_from = 0, t_to = 0;
+  std::vector<double> period_mid, period_height;  // first-harmonic height per period at the first separation gauge
+};
+
+Outcome analyse(const CaseResult& r, const Absorber& a) {
+  Outcome o;
+  if (!r.run.health.ok) { o.why = r.run.health.detail; return o; }
+  const auto& s = r.spec;
+  const double T = s.wavemaker.period_s;
+  const auto w = waves::dispersion(s.depth_m, T, s.g_mps2);
+  const double L = w.wavelength_m, cg = w.group_celerity_mps, ramp = s.wavemaker.ramp_periods * T;
+  const double xs = zone_start_L * L, xend = s.length_m;
+  const std::size_t nu = upstream_L.size();
+  // Decay of the incident wave: each upstream gauge before the first reflection (from x_s).
+  std::vector<double> xu, Hu;
+  for (std::size_t k = 0; k < nu; ++k) {
+    const double x = s.gauges[k].x_m, t0 = x / cg + ramp + T, t1 = (2 * xs - x) / cg;
+    if (t1 - t0 < T) continue;
+    const auto h = waves::harmonic_analysis(r.t, r.eta[k], T, t0, t1, 3);
+    xu.push_back(x);
+    Hu.push_back(2 * h.amplitude[0]);
+  }
+  const double kappa = xu.size() >= 2 ? waves::exponential_decay_fit(xu, Hu).kappa : 0.0;
+  o.decay_per_L = 100 * (1 - std::exp(-kappa * L));
+  // Separation window.
+  const double x1 = s.gauges[nu].x_m;
+  const double t_from = ramp + T + (2 * xend - x1) / cg, t_to = (2 * xs + x1) / cg;
+  if (t_to - t_from < 2 * T) {
+    std::ostringstream m;
+    m << "the separation window [" << t_from << ", " << t_to << "] s holds fewer than two periods";
+    o.why = m.str();
+    return o;
+  }
+  std::vector<std::vector<double>> rec;
+  std::vector<double> pos;
+  for (std::size_t k = nu; k < nu + separation_L.size(); ++k) { rec.push_back(r.eta[k]); pos.push_back(s.gauges[k].x_m); }
+  const auto mf = waves::separate_reflection(r.t, rec, pos, T, s.depth_m, t_from, t_to, waves::ReflectionMethod::MansardFunke, s.g_mps2);
+  o.Kr = mf.Kr;
+  const double xc = (pos.front() + pos.back()) / 2;
+  o.Kr_corrected = mf.Kr * std::exp(2 * kappa * (xs - xc));
+  o.t_from = mf.t_from;
+  o.t_to = mf.t_to;
+  // Steadiness: height per period at the first separation gauge from the window's start to
+  // the end of the record, as coefficient of variation.
+  double sum = 0, sum2 = 0;
+  for (double t = t_from; t + T <= r.t.back() + 1e-9; t += T) {
+    const auto h = waves::harmonic_analysis(r.t, r.eta[nu], T, t, t + T, 1);
+    o.period_mid.push_back(t + T / 2);
+    o.period_height.push_back(2 * h.amplitude[0]);
+    sum += o.period_height.back();
+    sum2 += o.period_height.back() * o.period_height.back();
+  }
+  const double n = static_cast<double>(o.period_height.size());
+  if (n >= 2) o.steadiness = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n))) / (sum / n);
+  (void)a;
+  o.ok = true;
+  return o;
+}
+
+std::vector<std::string> absorber_sets(const Absorber& a, double L) {
+  const double xs = zone_start_L * L, lz = a.length_L * L;
+  std::vector<std::string> sets{"tank.length_m=" + std::to_string(xs + lz)};
+  if (a.type == "none") return sets;
+  sets.push_back("absorber.type=\"" + a.type + "\"");
+  sets.push_back("absorber.length_m=" + std::to_string(lz));
+  if (a.type != "sponge") {
+    sets.push_back("absorber.spacing=" + std::to_string(a.spacing));
+    sets.push_back("absorber.start_m=" + std::to_string(xs));
+  }
+  return sets;
+}
+
+Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>& absorbers,
+                          const std::vector<Form>& forms, const std::string& dir, int jobs, const std::string& what,
+                          const std::string& thesis_best) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string base = "studies/open-boundary/base.toml";
+  const double L = waves::dispersion(0.8, 2.0, 9.81).wavelength_m;
+  std::vector<Case> cases;
+  for (const Form& f : forms)
+    for (const Absorber& a : absorbers) {
+      Case c{a.label + ", " + f.label, f.sets};
+      for (const auto& s : absorber_sets(a, L)) c.overrides.push_back(s);
+      cases.push_back(c);
+    }
+  const auto res = run_sweep(base, cases, jobs);
+  std::vector<Outcome> out;
+  for (std::size_t k = 0; k < res.size(); ++k) out.push_back(analyse(res[k], absorbers[k % absorbers.size()]));
+
+  Verdict v;
+  v.study = study;
+  io::AtomicTextFile csv(dir + "/summary.csv");
+  csv.out() << "absorber,form,status,Kr,Kr_decay_corrected,decay_percent_per_L,height_cv,window_from_s,window_to_s,"
+               "particles,steps,wall_time_s\n";
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const auto& r = res[k];
+    const auto& o = out[k];
+    const Absorber& a = absorbers[k % absorbers.size()];
+    const Form& f = forms[k / absorbers.size()];
+    v.particle_steps += r.particle_steps;
+    csv.out() << '"' << a.label << "\",\"" << f.label << "\"," << (o.ok ? "ok" : "failed") << "," << o.Kr << ","
+              << o.Kr_corrected << "," << o.decay_per_L << "," << o.steadiness << "," << o.t_from << "," << o.t_to << ","
+              << r.particles << "," << r.run.steps << "," << r.run.wall_time_s << "\n";
+    if (!o.ok) {
+      v.metrics.push_back({"analysed: " + r.c.label, 0, o.why, 1, false, ""});
+      continue;
+    }
+    // The issue's bound for the best absorber is Kr <= 0.10 at the production resolution; each
+    // absorber is reported against it, the plain wall included (it must miss).
+    v.metrics.push_back({"Kr (decay-corrected), " + r.c.label, o.Kr_corrected,
+                         "issue 5: the best absorber reflects at most 10 %", 0.10, o.Kr_corrected <= 0.10, ""});
+    v.metrics.push_back({"Kr (as measured), " + r.c.label, o.Kr, "Mansard-Funke, three gauges", 0.10, o.Kr <= 0.10, ""});
+  }
+  csv.commit();
+
+  // Findings: the best absorber per form, and whether the thesis's conclusion holds.
+  for (std::size_t f = 0; f < forms.size(); ++f) {
+    std::size_t best = absorbers.size();
+    for (std::size_t a = 0; a < absorbers.size(); ++a) {
+      const auto& o = out[f * absorbers.size() + a];
+      if (o.ok && (best == absorbers.size() || o.Kr_corrected < out[f * absorbers.size() + best].Kr_corrected)) best = a;
+    }
+    std::ostringstream m;
+    m.precision(3);
+    if (best == absorbers.size()) m << forms[f].label << ": no case could be analysed";
+    else {
+      const auto& o = out[f * absorbers.size() + best];
+      m << forms[f].label << ": the lowest reflection is " << absorbers[best].label << " (Kr " << o.Kr_corrected
+        << " decay-corrected, " << o.Kr << " as measured); the thesis found " << thesis_best << " best: "
+        << (absorbers[best].label.find(thesis_best) != std::string::npos ? "its conclusion holds here" : "its conclusion does not hold here");
+      if (o.decay_per_L > 20)
+        m << ". The scheme decays by " << o.decay_per_L << " % per wavelength in this form, so the reflected wave "
+          << "reaching the gauges is much weaker than the one leaving the absorber and the decay correction, which "
+             "assumes a uniform exponential decay, is not reliable (values above 1 are not physical)";
+    }
+    v.findings.push_back(m.str());
+  }
+
+  // Figures: Kr per absorber and form; the height per period at the first separation gauge.
+  for (const char* ext : {"png", "pdf"}) {
+    {
+      Gnuplot gp;
+      gp << io::figure_output(dir + "/reflection", ext, 1100, 650);
+      gp << "set title 'Reflection coefficient of the far end (" << what << "), thesis case 1'\n"
+         << "set ylabel 'K_r'\nset grid ytics\nset key top right\nset yrange [0:*]\nset style data linespoints\n"
+         << "set xtics (";
+      for (std::size_t a = 0; a < absorbers.size(); ++a) gp << (a ? ", " : "") << "'" << absorbers[a].label << "' " << a;
+      gp << ") rotate by -20\nset xrange [-0.5:" << absorbers.size() - 0.5 << "]\n";
+      gp << "plot 0.1 with lines dt 2 lc rgb '#808080' title 'K_r = 0.10'";
+      for (std::size_t f = 0; f < forms.size(); ++f)
+        gp << ", '-' with linespoints lw 2 pt 7 title '" << forms[f].label << ", decay-corrected'"
+           << ", '-' with points pt 6 ps 1.5 title '" << forms[f].label << ", as measured'";
+      gp << "\n";
+      for (std::size_t f = 0; f < forms.size(); ++f) {
+        std::vector<std::pair<double, double>> c, m;
+        for (std::size_t a = 0; a < absorbers.size(); ++a) {
+          const auto& o = out[f * absorbers.size() + a];
+          if (o.ok) { c.emplace_back(a, o.Kr_corrected); m.emplace_back(a, o.Kr); }
+        }
+        if (c.empty()) { c.emplace_back(0, NAN); m.emplace_back(0, NAN); }
+        gp.send1d(c);
+        gp.send1d(m);
+      }
+    }
+    {
+      Gnuplot gp;
+      gp << io::figure_output(dir + "/steadiness", ext, 1100, 650);
+      gp << "set title 'Wave height per period at x = 4.5 L after the reflection has arrived'\n"
+         << "set xlabel 't [s]'\nset ylabel 'H [m]'\nset grid\nset key outside right\n";
+      gp << "plot ";
+      bool first = true;
+      for (std::size_t k = 0; k < res.size(); ++k) {
+        gp << (first ? "" : ", ") << "'-' with linespoints lw 1.5 title '" << res[k].c.label << "'";
+        first = false;
+      }
+      gp << "\n";
+      for (std::size_t k = 0; k < res.size(); ++k) {
+        std::vector<std::pair<double, double>> p;
+        for (std::size_t i = 0; i < out[k].period_mid.size(); ++i) p.emplace_back(out[k].period_mid[i], out[k].period_height[i]);
+        if (p.empty()) p.emplace_back(0, NAN);
+        gp.send1d(p);
+      }
+    }
+  }
+
+  std::ostringstream tex;
+  tex.precision(3);
+  tex << "% generated by sphflume study " << study << "; do not edit\n\\clearpage\n\\section{Open-boundary structure: "
+      << what << "}\n\\label{sec:" << study << "}\n"
+      << "Thesis case 1 ($d = 0.8$~m, $T = 2$~s, stroke 0.1~m) with the absorber zone from $x_s = " << zone_start_L
+      << "\\,L$ to the far wall. Kr by Mansard \\& Funke from gauges at 4.5, 4.6 and 4.75~$L$ in the window between the "
+         "arrival of the wave reflected at the zone's far end and that of the paddle's re-reflection; also corrected "
+         "for the scheme's decay along the flume, measured on the incident wave at 1.5, 2.5 and 3.5~$L$.\n"
+      << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrr}\\toprule\n"
+         "absorber & form & $K_r$ & $K_r$ corr. & decay [\\%/$L$] & height CV & wall time [s]\\\\\\midrule\n";
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const auto& o = out[k];
+    tex << absorbers[k % absorbers.size()].label << " & " << (forms[k / absorbers.size()].label.substr(0, 6)) << " & ";
+    if (o.ok) tex << o.Kr << " & " << o.Kr_corrected << " & " << o.decay_per_L << " & " << o.steadiness;
+    else tex << "\\multicolumn{4}{c}{not analysed}";
+    tex << " & " << res[k].run.wall_time_s << "\\\\\n";
+  }
+  tex << "\\bottomrule\\end{tabular}\\caption{Reflection of the far end (" << what << ").}\\end{table}\n"
+      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/" << study
+      << "/reflection.pdf}\\caption{Kr per absorber.}\\end{figure}\n"
+      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/" << study
+      << "/steadiness.pdf}\\caption{Wave height per period at 4.5~$L$.}\\end{figure}\n";
+  if (study == "open-boundary-type")
+    tex << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/open-boundary-type/types.pdf}"
+           "\\caption{The three open-boundary structures as built (sphflume's own definitions: the thesis gives no "
+           "drawing): vertical plates, horizontal plates and a lattice of single wall particles.}\\end{figure}\n";
+  tex << "\\begin{itemize}\n";
+  for (const auto& f : v.findings) {
+    std::string e;
+    for (char ch : f) e += ch == '%' ? std::string("\\%") : std::string(1, ch);
+    tex << "\\item " << e << "\n";
+  }
+  tex << "\\end{itemize}\n";
+  io::write_text_atomically(dir + "/section.tex", tex.str());
+  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+// A drawing of each structure type as built (particles near the zone's start), for the report.
+void draw_types(const std::string& dir, const std::vector<Absorber>& absorbers) {
+  const std::string base = "studies/open-boundary/base.toml";
+  const double L = waves::dispersion(0.8, 2.0, 9.81).wavelength_m, xs = zone_start_L * L;
+  std::vector<const Absorber*> structures;
+  for (const auto& a : absorbers)
+    if (a.type != "none" && a.type != "sponge") structures.push_back(&a);
+  for (const char* ext : {"png", "pdf"}) {
+    Gnuplot gp;
+    gp << io::figure_output(dir + "/types", ext, 1200, 420 * static_cast<int>(structures.size()));
+    gp << "set multiplot layout " << structures.size() << ",1\n";
+    for (const Absorber* a : structures) {
+      auto sets = absorber_sets(*a, L);
+      const flume::Flume fl(io::load_scene(base, sets));
+      std::vector<std::pair<double, double>> water, wall;
+      const auto& f = fl.solver().fluid();
+      const auto& w = fl.solver().walls();
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.x[i] > xs - 0.6 && f.x[i] < xs + 1.6) water.emplace_back(f.x[i] - xs, f.y[i]);
+      for (std::size_t i = 0; i < w.size(); ++i)
+        if (w.x[i] > xs - 0.6 && w.x[i] < xs + 1.6) wall.emplace_back(w.x[i] - xs, w.y[i]);
+      gp << "set title '" << a->label << ", spacing " << a->spacing << " dx (dx = " << fl.spacing()
+         << " m): the zone starts at x - x_s = 0'\nset size ratio -1\nset xrange [-0.6:1.6]\nset yrange [-0.15:1.25]\n"
+         << "set xlabel 'x - x_s [m]'\nset ylabel 'y [m]'\nset key outside right\n"
+         << "plot '-' with points pt 7 ps 0.5 lc rgb '#3070d0' title 'water', '-' with points pt 7 ps 0.6 lc rgb 'black' title 'wall'\n";
+      gp.send1d(water);
+      gp.send1d(wall);
+    }
+    gp << "unset multiplot\n";
+  }
+}
+
+}  // namespace
+
+Verdict run_open_boundary_type(const std::string& dir, bool /*quick*/, int jobs) {
+  const std::vector<Absorber> a{{"none (plain wall)", "none"}, {"vertical plates", "vertical_plates"},
+                                {"horizontal plates", "horizontal_plates"}, {"lattice", "lattice"}, {"sponge", "sponge"}};
+  draw_types(dir, a);
+  return run_open_boundary("open-boundary-type", a, {thesis_form, modern_form}, dir, jobs, "type", "vertical plates");
+}
+
+Verdict run_open_boundary_spacing(const std::string& dir, bool /*quick*/, int jobs) {
+  return run_open_boundary("open-boundary-spacing",
+                           {{"spacing 2 dx", "vertical_plates", 2}, {"spacing 3 dx", "vertical_plates", 3},
+                            {"spacing 4 dx", "vertical_plates", 4}},
+                           {thesis_form}, dir, jobs, "spacing of the vertical plates", "spacing 3 dx");
+}
+
+Verdict run_open_boundary_length(const std::string& dir, bool /*quick*/, int jobs) {
+  std::vector<Absorber> a;
+  for (double l : {0.5, 0.75, 1.0, 1.5, 2.0}) {
+    std::ostringstream s;
+    s << "length " << l << " L";
+    a.push_back({s.str(), "vertical_plates", 3, l});
+  }
+  return run_open_boundary("open-boundary-length", a, {thesis_form}, dir, jobs, "length of the vertical-plate zone",
+                           "length 1 L");
+}
+
+}  // namespace studies
