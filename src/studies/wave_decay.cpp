@@ -49,7 +49,7 @@ void plot(const std::string& dir, const std::vector<CaseResult>& res, const std:
       Gnuplot gp;
       gp << io::figure_output(dir + "/amplitude", ext, 1200, 700);
       gp << "set title 'Wave height along the flume (first harmonic over the steady window)'\n";
-      gp << "set xlabel 'x / L'\nset ylabel 'H / H_{Biesel}'\nset grid\nset key bottom left\nset yrange [0:1.2]\n";
+      gp << "set xlabel 'x / L'\nset ylabel 'H / H_{Biesel}'\nset grid\nset key at graph 0.98, graph 0.42 right\nset yrange [0:1.05]\n";
       gp << "plot 1 with lines dt 2 lc rgb '#808080' title 'Biesel'";
       for (std::size_t k = 0; k < res.size(); ++k)
         if (dec[k].ok) gp << ", '-' with linespoints lw 2 pt 7 ps 0.6 lc rgb '" << colours_of(k) << "' title '" << res[k].c.label << "'";
@@ -64,8 +64,8 @@ void plot(const std::string& dir, const std::vector<CaseResult>& res, const std:
     {
       Gnuplot gp;
       gp << io::figure_output(dir + "/decay_cost", ext, 1000, 650);
-      gp << "set title 'Decay per wavelength against the wall time of the run (2 cores)'\n";
-      gp << "set xlabel 'wall time [s]'\nset ylabel 'decay [% per wavelength]'\nset logscale x\nset grid\nset key top right\n";
+      gp << "set title 'Decay per wavelength against the wall time of the run (one thread each, two runs at a time on 2 cores)'\n";
+      gp << "set xlabel 'wall time [s]'\nset ylabel 'decay [% per wavelength]'\nset logscale xy\nset grid\nset key bottom left\n";
       gp << "plot 1 with lines dt 2 lc rgb '#808080' title 'goal: 1 % per wavelength'";
       for (std::size_t k = 0; k < res.size(); ++k)
         if (dec[k].ok) gp << ", '-' with points pt 7 ps 1.5 lc rgb '" << colours_of(k) << "' title '" << res[k].c.label << "'";
@@ -168,7 +168,7 @@ Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
          "case & decay [\\%/$L$] & $H(L)/H_B$ & celerity err.\\ [\\%] & wall time [s] \\\\\\midrule\n";
   for (std::size_t k = 0; k < res.size(); ++k)
     tex << configs[k / rows.size()].short_label << ", " << rows[k % rows.size()] << " per depth & " << dec[k].decay_percent_per_L << " & " << dec[k].H1_over_biesel << " & " << dec[k].celerity_error_percent
-        << " & " << res[k].run.wall_time_s << " \\\\\n";
+        << " & " << std::lround(res[k].run.wall_time_s) << " \\\\\n";
   tex << "\\bottomrule\\end{tabular}\n\\caption{Wave decay, height at one wavelength and celerity error for each "
          "configuration and resolution (particles per depth). Thesis: the thesis preset (cubic spline, $h = 1.2\\,\\Delta x$, "
          "$\\alpha = 0.1$, Lennard-Jones walls); modern: the modern preset (Wendland C2, $h = 2\\,\\Delta x$, laminar "
