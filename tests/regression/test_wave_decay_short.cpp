@@ -4,10 +4,15 @@
 // 2 cores). Bounds, from the full study's measurements at this resolution: decay at most
 // 8 % per wavelength (measured 6.5 %; the thesis preset decays by 50 % per wavelength here),
 // height at 1 L within 5 % of Biesel, celerity within 2 % of the dispersion relation, and a
-// monotone fall of height along the flume (no growing noise).
+// monotone fall of height along the flume (no growing noise). The sponge over the last
+// 6.3 m damps the wave entering it: over the last four periods the rms elevation 0.5 m before
+// the far wall is below a fifth of that at its entrance.
 #define BOOST_TEST_MODULE wave_decay_short
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
+
+#include "flume/gauges.hpp"
 #include "flume/simulation.hpp"
 #include "flume/wave_heights.hpp"
 #include "io/scene.hpp"
@@ -16,13 +21,29 @@ namespace {
 struct Recorder : flume::RunObserver {
   std::vector<double> t;
   std::vector<std::vector<double>> eta;
+  std::vector<double> sponge_in, sponge_end;  // raw elevations at the sponge's entrance and end
+  double x_in = 0, x_end = 0;
   void on_gauges(const flume::Flume& f) override {
     t.push_back(f.solver().time());
     const auto e = f.gauge_elevations();
     eta.resize(e.size());
     for (std::size_t k = 0; k < e.size(); ++k) eta[k].push_back(e[k]);
+    auto at = [&](double x) {
+      return flume::free_surface_elevation(f.solver().fluid(), f.spec().kernel, f.smoothing_length(), f.spacing(), x,
+                                           f.bed_y(x), f.still_level()).elevation_m;
+    };
+    sponge_in.push_back(at(x_in));
+    sponge_end.push_back(at(x_end));
   }
 };
+// rms about the mean over t >= t0.
+double rms_after(const std::vector<double>& t, const std::vector<double>& v, double t0) {
+  double s = 0, s2 = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0) { s += v[i]; s2 += v[i] * v[i]; ++n; }
+  return n > 1 ? std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n))) : 0.0;
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(modern_preset_wave_decays_less_than_eight_percent_per_wavelength) {
@@ -30,6 +51,8 @@ BOOST_AUTO_TEST_CASE(modern_preset_wave_decays_less_than_eight_percent_per_wavel
                                    {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"});
   flume::Flume fl(spec);
   Recorder rec;
+  rec.x_in = spec.length_m - spec.absorber.length_m;
+  rec.x_end = spec.length_m - 0.5;
   const auto res = flume::run(fl, flume::schedule_of(spec), rec);
   BOOST_REQUIRE_MESSAGE(res.health.ok, res.health.detail);
   BOOST_TEST(res.max_wall_penetrations == 0);
@@ -43,4 +66,9 @@ BOOST_AUTO_TEST_CASE(modern_preset_wave_decays_less_than_eight_percent_per_wavel
   BOOST_TEST(std::abs(d.H1_over_biesel - 1.0) <= 0.05);
   BOOST_TEST(std::abs(d.celerity_error_percent) <= 2.0);
   for (std::size_t k = 1; k < d.H.size(); ++k) BOOST_TEST(d.H[k] < d.H[k - 1] * 1.01, "height grows at x = " << d.x[k]);
+  const double t0 = spec.duration_s - 4 * spec.wavemaker.period_s;
+  const double in = rms_after(rec.t, rec.sponge_in, t0), end = rms_after(rec.t, rec.sponge_end, t0);
+  BOOST_TEST_MESSAGE("sponge: rms elevation " << in << " m at its entrance, " << end << " m 0.5 m before the wall");
+  BOOST_TEST(in > 0.2 * 0.0628 / std::sqrt(8.0));  // the wave has arrived (rms of a sine of H/2 is H / sqrt 8)
+  BOOST_TEST(end < 0.2 * in);
 }
