@@ -4,7 +4,7 @@
 //   open-boundary-spacing: vertical plates every 2, 3, 4 particle spacings;
 //   open-boundary-length:  vertical plates over 0.5 L to 2 L.
 // Base scene: studies/open-boundary/base.toml. Each case is run with the thesis preset at the
-// thesis's 10 particles per depth; the type study also with the modern preset.
+// thesis's 10 particles per depth and with the modern preset at the same resolution.
 //
 // The absorber's reflection coefficient. Three gauges (4.5 L, 4.6 L, 4.75 L: Mansard & Funke's
 // spacing rule x12 = L/10, x13 = L/4) lie between the paddle and the zone, which starts at
@@ -168,17 +168,20 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
 
   // Findings: the best absorber per form, and whether the thesis's conclusion holds.
   for (std::size_t f = 0; f < forms.size(); ++f) {
+    // The thesis compared structures only: its conclusion is checked among them, the plain
+    // wall and the sponge aside.
     std::size_t best = absorbers.size();
     for (std::size_t a = 0; a < absorbers.size(); ++a) {
       const auto& o = out[f * absorbers.size() + a];
-      if (o.ok && (best == absorbers.size() || o.Kr_corrected < out[f * absorbers.size() + best].Kr_corrected)) best = a;
+      const bool structure = absorbers[a].type != "none" && absorbers[a].type != "sponge";
+      if (structure && o.ok && (best == absorbers.size() || o.Kr_corrected < out[f * absorbers.size() + best].Kr_corrected)) best = a;
     }
     std::ostringstream m;
     m.precision(3);
     if (best == absorbers.size()) m << forms[f].label << ": no case could be analysed";
     else {
       const auto& o = out[f * absorbers.size() + best];
-      m << forms[f].label << ": the lowest reflection is " << absorbers[best].label << " (Kr " << o.Kr_corrected
+      m << forms[f].label << ": the structure that reflects least is " << absorbers[best].label << " (Kr " << o.Kr_corrected
         << " decay-corrected, " << o.Kr << " as measured); the thesis found " << thesis_best << " best: "
         << (absorbers[best].label.find(thesis_best) != std::string::npos ? "its conclusion holds here" : "its conclusion does not hold here");
       if (o.decay_per_L > 20)
@@ -295,8 +298,10 @@ void draw_types(const std::string& dir, const std::vector<Absorber>& absorbers) 
         if (f.x[i] > xs - 0.6 && f.x[i] < xs + 1.6) water.emplace_back(f.x[i] - xs, f.y[i]);
       for (std::size_t i = 0; i < w.size(); ++i)
         if (w.x[i] > xs - 0.6 && w.x[i] < xs + 1.6) wall.emplace_back(w.x[i] - xs, w.y[i]);
-      gp << "set title '" << a->label << ", spacing " << a->spacing << " dx (dx = " << fl.spacing()
-         << " m): the zone starts at x - x_s = 0'\nset size ratio -1\nset xrange [-0.6:1.6]\nset yrange [-0.15:1.25]\n"
+      std::ostringstream t;
+      t.precision(3);
+      t << a->label << ", spacing " << a->spacing << " dx (dx = " << fl.spacing() << " m): the zone starts at x - x_s = 0";
+      gp << "set title '" << t.str() << "'\nset size ratio -1\nset xrange [-0.6:1.6]\nset yrange [-0.15:1.25]\n"
          << "set xlabel 'x - x_s [m]'\nset ylabel 'y [m]'\nset key outside right\n"
          << "plot '-' with points pt 7 ps 0.5 lc rgb '#3070d0' title 'water', '-' with points pt 7 ps 0.6 lc rgb 'black' title 'wall'\n";
       gp.send1d(water);
@@ -319,7 +324,7 @@ Verdict run_open_boundary_spacing(const std::string& dir, bool /*quick*/, int jo
   return run_open_boundary("open-boundary-spacing",
                            {{"spacing 2 dx", "vertical_plates", 2}, {"spacing 3 dx", "vertical_plates", 3},
                             {"spacing 4 dx", "vertical_plates", 4}},
-                           {thesis_form}, dir, jobs, "spacing of the vertical plates", "spacing 3 dx");
+                           {thesis_form, modern_form}, dir, jobs, "spacing of the vertical plates", "spacing 3 dx");
 }
 
 Verdict run_open_boundary_length(const std::string& dir, bool /*quick*/, int jobs) {
@@ -329,7 +334,7 @@ Verdict run_open_boundary_length(const std::string& dir, bool /*quick*/, int job
     s << "length " << l << " L";
     a.push_back({s.str(), "vertical_plates", 3, l});
   }
-  return run_open_boundary("open-boundary-length", a, {thesis_form}, dir, jobs, "length of the vertical-plate zone",
+  return run_open_boundary("open-boundary-length", a, {thesis_form, modern_form}, dir, jobs, "length of the vertical-plate zone",
                            "length 1 L");
 }
 
