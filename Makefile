@@ -47,12 +47,16 @@ report: build
 	  || (tail -n 40 ../$(OUT)/report/latexmk.log; exit 1)
 	@echo "written $(OUT)/report/report.pdf"
 
-studies: $(addprefix study-,$(STUDIES))
+# `make studies` keeps to the study time budget: the wave-decay study runs its quick form
+# there (7 L, 10 and 14 per depth) unless FULL=1; `make study-wave-decay` alone runs the full
+# form (13 L, 10/14/20 per depth, about an hour).
+studies:
+	@$(MAKE) --no-print-directory $(addprefix study-,$(STUDIES)) STUDY_FLAGS_wave-decay=$(if $(FULL),,--quick)
 
 # A study's exit code 4 means it ran and some metric misses its tolerance: its verdict.json
 # says which; that is a result, not a failure of make.
 $(addprefix study-,$(STUDIES)): study-%: build
-	@$(SPHFLUME) study $* --out $(OUT)/studies/$*; rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
+	@$(SPHFLUME) study $* --out $(OUT)/studies/$* $(STUDY_FLAGS_$*); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
 
 clean:
 	rm -rf $(BUILD) $(OUT)

@@ -25,19 +25,13 @@
 #include "io/outputs.hpp"
 #include "io/scene.hpp"
 #include "io/plots.hpp"
-#include "studies/study.hpp"
+#include "studies/open_boundary.hpp"
 #include "waves/dispersion.hpp"
 #include "waves/harmonics.hpp"
 #include "waves/reflection.hpp"
 
 namespace studies {
 namespace {
-
-struct Absorber {
-  std::string label, type;
-  int spacing = 3;
-  double length_L = 1.0;  // zone length in wavelengths
-};
 
 struct Form { std::string label; std::vector<std::string> sets; };
 const Form thesis_form{"thesis preset, 10 per depth", {"scene.preset=\"thesis\"", "resolution.particles_per_depth=10"}};
@@ -47,16 +41,10 @@ const Form modern_form{"modern preset, 10 per depth", {"scene.preset=\"modern\""
 constexpr double zone_start_L = 5.5;
 const std::vector<double> upstream_L{1.5, 2.5, 3.5}, separation_L{4.5, 4.6, 4.75};
 
-struct Outcome {
-  bool ok = false;
-  std::string why;                 // when not ok
-  double Kr = 0, Kr_corrected = 0, decay_per_L = 0, steadiness = 0;
-  double t_from = 0, t_to = 0;
-  std::vector<double> period_mid, period_height;  // first-harmonic height per period at the first separation gauge
-};
+}  // namespace
 
-Outcome analyse(const CaseResult& r, const Absorber& a) {
-  Outcome o;
+AbsorberOutcome analyse_absorber(const CaseResult& r) {
+  AbsorberOutcome o;
   if (!r.run.health.ok) { o.why = r.run.health.detail; return o; }
   const auto& s = r.spec;
   const double T = s.wavemaker.period_s;
@@ -105,7 +93,6 @@ Outcome analyse(const CaseResult& r, const Absorber& a) {
   }
   const double n = static_cast<double>(o.period_height.size());
   if (n >= 2) o.steadiness = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n))) / (sum / n);
-  (void)a;
   o.ok = true;
   return o;
 }
@@ -123,6 +110,8 @@ std::vector<std::string> absorber_sets(const Absorber& a, double L) {
   return sets;
 }
 
+namespace {
+
 Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>& absorbers,
                           const std::vector<Form>& forms, const std::string& dir, int jobs, const std::string& what,
                           const std::string& thesis_best) {
@@ -137,8 +126,8 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
       cases.push_back(c);
     }
   const auto res = run_sweep(base, cases, jobs);
-  std::vector<Outcome> out;
-  for (std::size_t k = 0; k < res.size(); ++k) out.push_back(analyse(res[k], absorbers[k % absorbers.size()]));
+  std::vector<AbsorberOutcome> out;
+  for (const auto& r : res) out.push_back(analyse_absorber(r));
 
   Verdict v;
   v.study = study;
