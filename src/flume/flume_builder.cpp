@@ -168,17 +168,13 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   if (spec_.absorber.is_structure()) {
     const AbsorberSpec& a = spec_.absorber;
     const double step = a.spacing * dx, x0 = a.start_m, x1 = std::min(a.start_m + a.length_m, L - 0.25 * dx);
-    auto add_if_free = [&](double x, double y) {
-      if (y > top + 1e-9 || x > x1 + 1e-9) return;
-      walls.add(x, y, 0);
-    };
     if (a.type == "vertical_plates") {
       for (double x = x0; x <= x1 + 1e-9; x += step)
-        for (double y = interpolate_bed(spec_.bed, x) + 0.5 * dx; y <= top + 1e-9; y += ws) add_if_free(x, y);
+        for (double y = interpolate_bed(spec_.bed, x) + 0.5 * dx; y <= top + 1e-9; y += ws) walls.add(x, y, 0);
     } else {
       const bool rows = a.type == "horizontal_plates";
       for (double x = x0; x <= x1 + 1e-9; x += rows ? ws : step)
-        for (double y = interpolate_bed(spec_.bed, x) - 0.5 * dx + step; y <= top + 1e-9; y += step) add_if_free(x, y);
+        for (double y = interpolate_bed(spec_.bed, x) - 0.5 * dx + step; y <= top + 1e-9; y += step) walls.add(x, y, 0);
     }
   }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 
 #include "flume/flume.hpp"
 #include "flume/piston.hpp"
@@ -141,4 +142,51 @@ height_m = 0.2
   BOOST_TEST(far_row == 4);
   BOOST_TEST(paddle_row == 4);
   BOOST_TEST(obstacle_inner > 0);
+}
+
+BOOST_AUTO_TEST_CASE(open_boundary_structures) {
+  // Each structure type fills its zone as documented: vertical plates are columns every
+  // spacing x dx from the zone's start, horizontal plates rows every spacing x dx above the
+  // bed's first layer, the lattice both; no water particle closer than 0.75 dx to any of them.
+  auto build = [](const std::string& type) {
+    return flume::Flume(io::parse_scene(R"(
+[scene]
+name = "structures"
+duration_s = 1.0
+[fluid]
+depth_m = 0.4
+[resolution]
+particles_per_depth = 10
+[tank]
+length_m = 4.0
+[absorber]
+type = ")" + type + R"("
+length_m = 1.0
+spacing = 3
+)", "structures.toml"));
+  };
+  const double dx = 0.04, x0 = 3.0;
+  for (const std::string type : {"vertical_plates", "horizontal_plates", "lattice"}) {
+    const flume::Flume fl = build(type);
+    const auto& w = fl.solver().walls();
+    std::set<long> xs, ys;
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (w.x[k] > x0 - 1e-9 && w.x[k] < 4.0 - 0.25 * dx && w.y[k] > 0) {
+        xs.insert(std::lround((w.x[k] - x0) / dx));
+        ys.insert(std::lround((w.y[k] + 0.5 * dx) / dx));
+      }
+    BOOST_TEST_MESSAGE(type << ": " << xs.size() << " columns, " << ys.size() << " rows");
+    if (type == "horizontal_plates") {
+      BOOST_TEST(xs.size() == 25u);                      // every dx along 1 m (the last one clear of the far wall)
+      for (long r : ys) BOOST_TEST(r % 3 == 0);          // rows every 3 dx above the bed line
+    } else {
+      BOOST_TEST(xs.size() == 9u);                       // 0, 3, ..., 24 dx
+      for (long c : xs) BOOST_TEST(c % 3 == 0);
+      if (type == "lattice") for (long r : ys) BOOST_TEST(r % 3 == 0);
+    }
+    const auto& f = fl.solver().fluid();
+    for (std::size_t i = 0; i < f.size(); ++i)
+      for (std::size_t k = 0; k < w.size(); ++k)
+        if (w.x[k] > x0 - 1e-9) BOOST_TEST_REQUIRE(std::hypot(f.x[i] - w.x[k], f.y[i] - w.y[k]) >= 0.75 * dx - 1e-12);
+  }
 }
