@@ -134,6 +134,17 @@ void Solver::move_walls(double t) {
   }
 }
 
+// Calls fn with the scene's kernel object of smoothing length h: each pass is compiled once
+// per kernel, and the choice is made here, once per call.
+template <class Fn>
+static void with_kernel(KernelType k, double h, Fn&& fn) {
+  switch (k) {
+    case KernelType::CubicSpline: fn(CubicSpline(h)); break;
+    case KernelType::Gaussian: fn(Gaussian(h)); break;
+    case KernelType::WendlandC2: fn(WendlandC2(h)); break;
+  }
+}
+
 // The scene's choices resolved once per call into one compiled combination of the pair loop.
 template <class Kernel, ViscosityModel V>
 static std::uint64_t run_fluid_pass(const Kernel& W, bool diffusion, const NeighbourGrid& g, std::size_t n,
@@ -220,11 +231,7 @@ void Solver::compute_rates(const std::vector<double>& vx, const std::vector<doub
       }
     }
   };
-  switch (config_.kernel) {
-    case KernelType::CubicSpline: passes(CubicSpline(h)); break;
-    case KernelType::Gaussian: passes(Gaussian(h)); break;
-    case KernelType::WendlandC2: passes(WendlandC2(h)); break;
-  }
+  with_kernel(config_.kernel, h, passes);
   if (config_.lennard_jones_wall && walls_.size() > 0)
     lennard_jones_pass(*config_.lennard_jones_wall, wall_grid_, walls_, n, f.x.data(),
                        f.y.data(), f.ax.data(), f.ay.data());
@@ -442,11 +449,7 @@ void Solver::shift_particles(double dt) {
       shift_y_[i] = -D * gy;
     }
   };
-  switch (config_.kernel) {
-    case KernelType::CubicSpline: pass(CubicSpline(h)); break;
-    case KernelType::Gaussian: pass(Gaussian(h)); break;
-    case KernelType::WendlandC2: pass(WendlandC2(h)); break;
-  }
+  with_kernel(config_.kernel, h, pass);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     f.x[i] += shift_x_[i];
