@@ -44,6 +44,11 @@ add_library(sphflume_core STATIC
   src/studies/registry.cpp
   src/studies/wave_decay.cpp
   src/studies/open_boundary.cpp
+  src/studies/wave_validation.cpp
+  src/studies/validation.cpp
+  src/studies/sensitivity.cpp
+  src/studies/visualisation.cpp
+  src/studies/accuracy_cost.cpp
 )
 target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl
@@ -83,4 +88,5 @@ sphflume_test(test_piston_wave tests/regression/test_piston_wave.cpp)
 sphflume_test(test_determinism tests/regression/test_determinism.cpp)
 sphflume_test(test_wave_decay_short tests/regression/test_wave_decay_short.cpp)
 sphflume_test(test_open_boundary_short tests/regression/test_open_boundary_short.cpp)
+sphflume_test(test_validation_short tests/regression/test_validation_short.cpp)
 set_tests_properties(test_scene_errors PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

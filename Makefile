@@ -5,7 +5,10 @@ OUT     ?= out
 JOBS    ?= $(shell nproc)
 SPHFLUME = $(BUILD)/sphflume
 # The studies `sphflume study --list` knows (src/studies/registry.cpp); their base scenes are under studies/.
-STUDIES  = wave-decay open-boundary-type open-boundary-spacing open-boundary-length
+STUDIES  = wave-decay open-boundary-type open-boundary-spacing open-boundary-length validation profiles snapshots \
+           smoothing-length particle-count accuracy-cost
+# FULL=1: every study in its full form (adds the finest resolutions; hours).
+FORM     = $(if $(FULL),--full,)
 
 .PHONY: all deps build demo test bench report studies clean help $(addprefix study-,$(STUDIES))
 
@@ -16,7 +19,8 @@ help:
 	@echo "make test      install, build, run every test (ctest)"
 	@echo "make bench     throughput and effect costs; writes $(OUT)/bench/bench.json"
 	@echo "make report    build $(OUT)/report/report.pdf (installs TeX on first use)"
-	@echo "make studies   run every study;  make study-<name> runs one ($(if $(STUDIES),$(STUDIES),none yet))"
+	@echo "make studies   run every study (standard forms; FULL=1: full forms, hours); make study-<name> runs one:"
+	@echo "               $(STUDIES)"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -47,16 +51,22 @@ report: build
 	  || (tail -n 40 ../$(OUT)/report/latexmk.log; exit 1)
 	@echo "written $(OUT)/report/report.pdf"
 
-# `make studies` keeps to the study time budget: the wave-decay study runs its quick form
-# there (7 L, 10 and 14 per depth) unless FULL=1; `make study-wave-decay` alone runs the full
-# form (13 L, 10/14/20 per depth, about an hour).
+# `make studies` runs every study in its standard form (the thesis's resolutions and one finer
+# production resolution), one after the other (each runs its independent runs in parallel);
+# `make studies FULL=1` the full forms. study-accuracy-cost gathers the runs of validation,
+# smoothing-length and particle-count, so it comes last and runs them first when missing.
 studies:
-	@$(MAKE) --no-print-directory $(addprefix study-,$(STUDIES)) STUDY_FLAGS_wave-decay=$(if $(FULL),,--quick)
+	@$(MAKE) --no-print-directory $(addprefix study-,$(STUDIES))
 
 # A study's exit code 4 means it ran and some metric misses its tolerance: its verdict.json
 # says which; that is a result, not a failure of make.
 $(addprefix study-,$(STUDIES)): study-%: build
-	@$(SPHFLUME) study $* --out $(OUT)/studies/$* $(STUDY_FLAGS_$*); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
+	@$(SPHFLUME) study $* --out $(OUT)/studies/$* $(FORM); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
+
+ACCURACY_SOURCES = validation smoothing-length particle-count
+study-accuracy-cost: $(foreach s,$(ACCURACY_SOURCES),$(OUT)/studies/$(s)/runs.json)
+$(foreach s,$(ACCURACY_SOURCES),$(OUT)/studies/$(s)/runs.json): $(OUT)/studies/%/runs.json: | build
+	@test -f $@ || $(MAKE) --no-print-directory study-$*
 
 clean:
 	rm -rf $(BUILD) $(OUT)

@@ -10,7 +10,7 @@ namespace cli {
 namespace {
 struct StudyArgs {
   std::string name, out;
-  bool quick = false, list = false;
+  bool quick = false, full = false, list = false;
   int jobs = 2;
 };
 }  // namespace
@@ -21,7 +21,8 @@ Action add_study_command(CLI::App& app) {
                                             "verdict.json and section.tex in --out); exit 0 all metrics pass, 4 some miss");
   s->add_option("name", a->name, "Study name (see --list)");
   s->add_option("--out", a->out, "Output directory (default out/studies/NAME)");
-  s->add_flag("--quick", a->quick, "The shortened form (fewer wavelengths, coarser)");
+  auto* q = s->add_flag("--quick", a->quick, "The CI-sized form (shorter flume or fewer runs, coarser)");
+  s->add_flag("--full", a->full, "The full form: adds the finest resolutions (hours)")->excludes(q);
   s->add_option("--jobs", a->jobs, "Runs in parallel, one thread each (default 2)")->check(CLI::Range(1, 64));
   s->add_flag("--list", a->list, "List the studies");
   return [a]() -> int {
@@ -37,7 +38,7 @@ Action add_study_command(CLI::App& app) {
     }
     const std::string out = a->out.empty() ? "out/studies/" + a->name : a->out;
     std::filesystem::create_directories(out);
-    const studies::Verdict v = it->second(out, a->quick, a->jobs);
+    const studies::Verdict v = it->second(out, a->quick ? studies::Form::quick : a->full ? studies::Form::full : studies::Form::standard, a->jobs);
     return studies::write_verdict(out, v);
   };
 }

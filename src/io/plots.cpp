@@ -71,7 +71,7 @@ void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std
   }
 }
 
-void plot_snapshot(const std::string& dir, const flume::Flume& fl) {
+void plot_snapshot(const std::string& dir, const flume::Flume& fl, const std::string& name, double x_max_m) {
   const auto& f = fl.solver().fluid();
   const auto& w = fl.solver().walls();
   const auto& spec = fl.spec();
@@ -80,6 +80,7 @@ void plot_snapshot(const std::string& dir, const flume::Flume& fl) {
     const auto lw = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2);
     x1 = std::min(x1, 2.5 * lw.wavelength_m);
   }
+  if (x_max_m > 0) x1 = x_max_m;
   const double x0 = -spec.spacing_m - 0.5 * spec.wavemaker.stroke_m;
   std::vector<std::tuple<double, double, double>> pts;
   std::vector<std::tuple<double, double, double, double>> arrows;
@@ -102,7 +103,7 @@ void plot_snapshot(const std::string& dir, const flume::Flume& fl) {
   const double span = (x1 - x0) / panels;
   for (const char* ext : extensions) {
     Gnuplot gp;
-    gp << figure_output(dir + "/snapshot", ext, 1400, 1050);
+    gp << figure_output(dir + "/" + name, ext, 1400, 1050);
     std::ostringstream title;
     title.precision(4);
     title << spec.name << " at t = " << fl.solver().time() << " s: particles coloured by speed, velocity vectors (longest = "

@@ -20,8 +20,10 @@ double linear_theory_elevation(const flume::FlumeSpec& spec, double x_m, double 
 // gauges.png/.pdf: elevation at every gauge against time, with the linear-theory wave.
 void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std::vector<double>& t,
                  const std::vector<std::vector<double>>& eta);
-// snapshot.png/.pdf: particles coloured by speed with velocity vectors, at the current time.
-void plot_snapshot(const std::string& dir, const flume::Flume& flume);
+// <dir>/<name>.png/.pdf: particles coloured by speed with velocity vectors, at the current time,
+// from the paddle to x_max_m (0: 2.5 wavelengths or the tank's end).
+void plot_snapshot(const std::string& dir, const flume::Flume& flume, const std::string& name = "snapshot",
+                   double x_max_m = 0);
 
 // obstacle_curves.png/.pdf: Kr and Kt of submerged rectangles against kh. series[s] holds
 // (kh, Kr, Kt) rows for the label labels[s].

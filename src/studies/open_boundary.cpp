@@ -33,9 +33,10 @@
 namespace studies {
 namespace {
 
-struct Form { std::string label; std::vector<std::string> sets; };
-const Form thesis_form{"thesis preset, 10 per depth", {"scene.preset=\"thesis\"", "resolution.particles_per_depth=10"}};
-const Form modern_form{"modern preset, 10 per depth", {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"}};
+struct PresetForm { std::string label; std::vector<std::string> sets; };
+const PresetForm thesis_form{"thesis preset, 10 per depth", {"scene.preset=\"thesis\"", "resolution.particles_per_depth=10"}};
+const PresetForm modern_form{"modern preset, 10 per depth", {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"}};
+const PresetForm modern_fine_form{"modern preset, 20 per depth", {"scene.preset=\"modern\"", "resolution.particles_per_depth=20"}};
 
 // Positions in wavelengths (see the header).
 constexpr double zone_start_L = 5.5;
@@ -112,14 +113,21 @@ std::vector<std::string> absorber_sets(const Absorber& a, double L) {
 
 namespace {
 
+// "modern preset, 20 per depth" -> "modern, 20", for the tables.
+std::string short_label(std::string s) {
+  for (const char* cut : {" preset", " per depth"})
+    if (const auto p = s.find(cut); p != std::string::npos) s.erase(p, std::string(cut).size());
+  return s;
+}
+
 Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>& absorbers,
-                          const std::vector<Form>& forms, const std::string& dir, int jobs, const std::string& what,
+                          const std::vector<PresetForm>& forms, const std::string& dir, int jobs, const std::string& what,
                           const std::string& thesis_best) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string base = "studies/open-boundary/base.toml";
   const double L = waves::dispersion(0.8, 2.0, 9.81).wavelength_m;
   std::vector<Case> cases;
-  for (const Form& f : forms)
+  for (const PresetForm& f : forms)
     for (const Absorber& a : absorbers) {
       Case c{a.label + ", " + f.label, f.sets};
       for (const auto& s : absorber_sets(a, L)) c.overrides.push_back(s);
@@ -138,7 +146,7 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
     const auto& r = res[k];
     const auto& o = out[k];
     const Absorber& a = absorbers[k % absorbers.size()];
-    const Form& f = forms[k / absorbers.size()];
+    const PresetForm& f = forms[k / absorbers.size()];
     v.particle_steps += r.particle_steps;
     csv.out() << '"' << a.label << "\",\"" << f.label << "\"," << (o.ok ? "ok" : "failed") << "," << o.Kr << ","
               << o.Kr_corrected << "," << o.decay_per_L << "," << o.steadiness << "," << o.t_from << "," << o.t_to << ","
@@ -236,11 +244,15 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
       << "\\,L$ to the far wall. Kr by Mansard \\& Funke from gauges at 4.5, 4.6 and 4.75~$L$ in the window between the "
          "arrival of the wave reflected at the zone's far end and that of the paddle's re-reflection; also corrected "
          "for the scheme's decay along the flume, measured on the incident wave at 1.5, 2.5 and 3.5~$L$.\n"
+      << (forms.size() == 1 ? "Only the modern preset runs in this form: the thesis preset loses half the wave height per "
+                              "wavelength, so its Kr cannot be measured (Section~\\ref{sec:open-boundary-type}); "
+                              "\\texttt{make studies FULL=1} runs it too.\n"
+                            : "")
       << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrr}\\toprule\n"
          "absorber & form & $K_r$ & $K_r$ corr. & decay [\\%/$L$] & height CV & wall time [s]\\\\\\midrule\n";
   for (std::size_t k = 0; k < res.size(); ++k) {
     const auto& o = out[k];
-    tex << absorbers[k % absorbers.size()].label << " & " << (forms[k / absorbers.size()].label.substr(0, 6)) << " & ";
+    tex << absorbers[k % absorbers.size()].label << " & " << short_label(forms[k / absorbers.size()].label) << " & ";
     if (o.ok) tex << o.Kr << " & " << o.Kr_corrected << " & " << o.decay_per_L << " & " << o.steadiness;
     else tex << "\\multicolumn{4}{c}{not analysed}";
     tex << " & " << res[k].run.wall_time_s << "\\\\\n";
@@ -302,28 +314,40 @@ void draw_types(const std::string& dir, const std::vector<Absorber>& absorbers) 
 
 }  // namespace
 
-Verdict run_open_boundary_type(const std::string& dir, bool /*quick*/, int jobs) {
+// The thesis preset decays the wave by 50 % per wavelength at 10 per depth, so its Kr cannot be
+// measured (study open-boundary-type, which always runs it); the spacing and length sweeps run
+// it in the full form only.
+static std::vector<PresetForm> presets_of(Form form) {
+  if (form == Form::full) return {thesis_form, modern_form};
+  return {modern_form};
+}
+
+// The type study runs both presets at 10 per depth in every form; the full form adds the modern
+// preset at 20 per depth (dx = 0.04 m), where the gaps between plates hold five particles.
+Verdict run_open_boundary_type(const std::string& dir, Form form, int jobs) {
   const std::vector<Absorber> a{{"none (plain wall)", "none"}, {"vertical plates", "vertical_plates"},
                                 {"horizontal plates", "horizontal_plates"}, {"lattice", "lattice"}, {"sponge", "sponge"}};
   draw_types(dir, a);
-  return run_open_boundary("open-boundary-type", a, {thesis_form, modern_form}, dir, jobs, "type", "vertical plates");
+  std::vector<PresetForm> forms{thesis_form, modern_form};
+  if (form == Form::full) forms.push_back(modern_fine_form);
+  return run_open_boundary("open-boundary-type", a, forms, dir, jobs, "type", "vertical plates");
 }
 
-Verdict run_open_boundary_spacing(const std::string& dir, bool /*quick*/, int jobs) {
+Verdict run_open_boundary_spacing(const std::string& dir, Form form, int jobs) {
   return run_open_boundary("open-boundary-spacing",
                            {{"spacing 2 dx", "vertical_plates", 2}, {"spacing 3 dx", "vertical_plates", 3},
                             {"spacing 4 dx", "vertical_plates", 4}},
-                           {thesis_form, modern_form}, dir, jobs, "spacing of the vertical plates", "spacing 3 dx");
+                           presets_of(form), dir, jobs, "spacing of the vertical plates", "spacing 3 dx");
 }
 
-Verdict run_open_boundary_length(const std::string& dir, bool /*quick*/, int jobs) {
+Verdict run_open_boundary_length(const std::string& dir, Form form, int jobs) {
   std::vector<Absorber> a;
   for (double l : {0.5, 0.75, 1.0, 1.5, 2.0}) {
     std::ostringstream s;
     s << "length " << l << " L";
     a.push_back({s.str(), "vertical_plates", 3, l});
   }
-  return run_open_boundary("open-boundary-length", a, {thesis_form, modern_form}, dir, jobs, "length of the vertical-plate zone",
+  return run_open_boundary("open-boundary-length", a, presets_of(form), dir, jobs, "length of the vertical-plate zone",
                            "length 1 L");
 }
 

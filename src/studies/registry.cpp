@@ -3,10 +3,16 @@
 
 namespace studies {
 
-Verdict run_wave_decay(const std::string& out_dir, bool quick, int jobs);
-Verdict run_open_boundary_type(const std::string& out_dir, bool quick, int jobs);
-Verdict run_open_boundary_spacing(const std::string& out_dir, bool quick, int jobs);
-Verdict run_open_boundary_length(const std::string& out_dir, bool quick, int jobs);
+Verdict run_wave_decay(const std::string& out_dir, Form form, int jobs);
+Verdict run_open_boundary_type(const std::string& out_dir, Form form, int jobs);
+Verdict run_open_boundary_spacing(const std::string& out_dir, Form form, int jobs);
+Verdict run_open_boundary_length(const std::string& out_dir, Form form, int jobs);
+Verdict run_validation(const std::string& out_dir, Form form, int jobs);
+Verdict run_profiles(const std::string& out_dir, Form form, int jobs);
+Verdict run_snapshots(const std::string& out_dir, Form form, int jobs);
+Verdict run_smoothing_length(const std::string& out_dir, Form form, int jobs);
+Verdict run_particle_count(const std::string& out_dir, Form form, int jobs);
+Verdict run_accuracy_cost(const std::string& out_dir, Form form, int jobs);
 
 const std::map<std::string, StudyFn>& registry() {
   static const std::map<std::string, StudyFn> r{
@@ -14,6 +20,12 @@ const std::map<std::string, StudyFn>& registry() {
       {"open-boundary-type", run_open_boundary_type},
       {"open-boundary-spacing", run_open_boundary_spacing},
       {"open-boundary-length", run_open_boundary_length},
+      {"validation", run_validation},
+      {"profiles", run_profiles},
+      {"snapshots", run_snapshots},
+      {"smoothing-length", run_smoothing_length},
+      {"particle-count", run_particle_count},
+      {"accuracy-cost", run_accuracy_cost},
   };
   return r;
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "io/outputs.hpp"
@@ -13,19 +14,26 @@
 
 namespace studies {
 
+const char* form_name(Form f) { return f == Form::quick ? "quick" : f == Form::full ? "full" : "standard"; }
+
 nlohmann::json Verdict::to_json() const {
   nlohmann::json m = nlohmann::json::array();
   for (const auto& x : metrics)
     m.push_back({{"name", x.name}, {"value", x.value}, {"reference", x.reference}, {"tolerance", x.tolerance},
                  {"pass", x.pass}, {"unit", x.unit}});
-  return {{"study", study}, {"quick", quick}, {"wall_time_s", wall_time_s}, {"particle_steps", particle_steps},
+  return {{"study", study}, {"form", form_name(form)}, {"quick", form == Form::quick}, {"wall_time_s", wall_time_s}, {"particle_steps", particle_steps},
           {"metrics", m}, {"findings", findings}};
 }
 
 namespace {
 struct Recorder : flume::RunObserver {
   CaseResult* r;
-  explicit Recorder(CaseResult* res) : r(res) {}
+  std::size_t index;
+  const FrameHook* hook;
+  Recorder(CaseResult* res, std::size_t k, const FrameHook* h) : r(res), index(k), hook(h) {}
+  void on_frame(const flume::Flume& f, int frame) override {
+    if (*hook) (*hook)(index, f, frame);
+  }
   void on_gauges(const flume::Flume& f) override {
     const auto e = f.gauge_elevations();
     r->eta.resize(e.size());
@@ -35,13 +43,16 @@ struct Recorder : flume::RunObserver {
 };
 }  // namespace
 
-std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Case>& cases, int jobs) {
+std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Case>& cases, int jobs, const FrameHook& on_frame) {
   std::vector<CaseResult> out(cases.size());
   // Parse every scene first: a bad override fails before any compute is spent.
   for (std::size_t k = 0; k < cases.size(); ++k) {
     out[k].c = cases[k];
     auto sets = cases[k].overrides;
-    sets.push_back("output.frame_interval_s=0");
+    std::ostringstream frames;
+    frames.precision(17);
+    frames << "output.frame_interval_s=" << (on_frame ? cases[k].frame_interval_s : 0.0);
+    sets.push_back(frames.str());
     out[k].spec = io::load_scene(base, sets);
   }
   std::atomic<std::size_t> next{0};
@@ -52,7 +63,7 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
     for (std::size_t k = next++; k < cases.size(); k = next++) {
       CaseResult& r = out[k];
       flume::Flume fl(r.spec);
-      Recorder rec(&r);
+      Recorder rec(&r, k, &on_frame);
       r.run = flume::run(fl, flume::schedule_of(r.spec), rec);
       r.particles = fl.fluid_count() + fl.wall_count();
       r.particle_steps = static_cast<double>(r.particles) * (r.run.steps + r.run.settle_steps);

@@ -24,13 +24,19 @@ struct Metric {
   std::string unit;
 };
 
+// The form a study runs in: quick (CI-sized, `--quick`), standard (what `make studies` runs:
+// the thesis's resolutions and one finer production resolution) or full (adds the finest
+// resolutions: `--full`, `make studies FULL=1`).
+enum class Form { quick, standard, full };
+const char* form_name(Form f);
+
 struct Verdict {
   std::string study;
   double wall_time_s = 0;
   double particle_steps = 0;
   std::vector<Metric> metrics;
   std::vector<std::string> findings;
-  bool quick = false;
+  Form form = Form::standard;
   nlohmann::json to_json() const;
 };
 
@@ -38,6 +44,7 @@ struct Verdict {
 struct Case {
   std::string label;
   std::vector<std::string> overrides;
+  double frame_interval_s = 0;  // > 0: the sweep's frame hook sees the flume at these times
 };
 
 struct CaseResult {
@@ -52,10 +59,15 @@ struct CaseResult {
 
 // Runs every case of the sweep on `jobs` concurrent runs (each single-threaded when jobs > 1),
 // printing one line per finished run. A run that goes unstable is returned with its health.
-std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases, int jobs);
+// `on_frame(case_index, flume, frame_index)` is called at every frame of a case with a frame
+// interval; it runs on the case's worker thread, so it must only touch that case's data.
+using FrameHook = std::function<void(std::size_t, const flume::Flume&, int)>;
+std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases, int jobs,
+                                  const FrameHook& on_frame = {});
 
-// A study is a function of (output directory, quick?) -> verdict; it writes its own files.
-using StudyFn = std::function<Verdict(const std::string& out_dir, bool quick, int jobs)>;
+
+// A study is a function of (output directory, form, parallel runs) -> verdict; it writes its own files.
+using StudyFn = std::function<Verdict(const std::string& out_dir, Form form, int jobs)>;
 const std::map<std::string, StudyFn>& registry();
 
 // Writes verdict.json (atomically) and returns the process exit code: 0 when every metric

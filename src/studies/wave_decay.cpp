@@ -78,7 +78,8 @@ void plot(const std::string& dir, const std::vector<CaseResult>& res, const std:
 
 }  // namespace
 
-Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
+Verdict run_wave_decay(const std::string& dir, Form form, int jobs) {
+  const bool quick = form != Form::full;
   const auto t0 = std::chrono::steady_clock::now();
   const std::string base = quick ? "studies/wave-decay/quick.toml" : "studies/wave-decay/base.toml";
   const std::vector<int> rows = quick ? std::vector<int>{10, 14} : std::vector<int>{10, 14, 20};
@@ -105,7 +106,7 @@ Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
 
   Verdict v;
   v.study = "wave-decay";
-  v.quick = quick;
+  v.form = form;
   io::AtomicTextFile csv(dir + "/heights.csv");
   csv.out() << "case,particles_per_depth,x_m,x_over_L,H_m,H_over_biesel\n";
   io::AtomicTextFile sum(dir + "/summary.csv");
@@ -161,7 +162,7 @@ Verdict run_wave_decay(const std::string& dir, bool quick, int jobs) {
       << "Regular waves with $kh = " << w.kh << "$, $H = " << HB << "$~m ($H/L = " << HB / w.wavelength_m
       << "$) travel along a flat flume with a sponge at its end; the first-harmonic height is measured every "
          "half wavelength over the steady part of the record and fitted as $H_0 e^{-\\kappa x}$. "
-      << (quick ? "This is the quick form (7 wavelengths, gauges up to 4$L$, coarse); \\texttt{make study-wave-decay} "
+      << (quick ? "This is the quick form (7 wavelengths, gauges up to 4$L$, coarse); \\texttt{make study-wave-decay FULL=1} "
                   "runs the full one.\n"
                 : "\n")
       << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{lrrrr}\\toprule\n"

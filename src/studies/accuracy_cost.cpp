@@ -1,0 +1,216 @@
+// study-accuracy-cost (issue 5): what accuracy costs in time. Gathers every thesis-case-2 run
+// of the sensitivity studies (smoothing-length, particle-count) and of study-validation from
+// their runs.json, and draws the first-harmonic height error at L against the wall time of
+// the run (log-log; one thread per run, two runs at a time on 2 cores), the thesis's choices
+// marked, the cheapest run within 5 % and within 10 % labelled. It runs nothing itself:
+// `make study-accuracy-cost` runs the three studies first when their results are missing.
+#include <gnuplot-iostream.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/outputs.hpp"
+#include "io/plots.hpp"
+#include "studies/study.hpp"
+#include "studies/wave_validation.hpp"
+
+namespace studies {
+
+namespace {
+
+const std::vector<std::string> sources{"smoothing-length", "particle-count", "validation"};
+
+// The thesis's own choices: its three particle counts with h = 1.2 dx, cubic spline.
+bool thesis_choice(const RunRecord& r) {
+  return r.preset == "thesis" && std::abs(r.h_over_dx - 1.2) < 1e-9 && (r.rows == 5 || r.rows == 8 || r.rows == 10);
+}
+
+std::string describe(const RunRecord& r) {
+  std::ostringstream s;
+  s.precision(3);
+  s << r.preset << " " << r.columns << "x" << r.rows << ", h = " << r.h_over_dx << " dx";
+  return s.str();
+}
+
+}  // namespace
+
+Verdict run_accuracy_cost(const std::string& dir, Form form, int /*jobs*/) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::filesystem::path studies_dir = std::filesystem::path(dir).parent_path();
+  std::vector<RunRecord> runs;
+  for (const auto& s : sources) {
+    const auto p = studies_dir / s / "runs.json";
+    std::ifstream in(p);
+    if (!in)
+      throw std::runtime_error(p.string() + ": missing; run `make study-" + s + "` first (make study-accuracy-cost does)");
+    nlohmann::json j;
+    try {
+      in >> j;
+      for (const auto& e : j) {
+        RunRecord r = RunRecord::from_json(e);
+        if (r.thesis_case == 2) runs.push_back(r);
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(p.string() + ": not a runs.json of sphflume (" + e.what() + ")");
+    }
+  }
+  std::sort(runs.begin(), runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.wall_time_s < b.wall_time_s; });
+  // Two error measures. Against Biesel (the issue's): for case 2 (Ursell 107) linear theory is
+  // not the wave's reference, so part of this error is physics. Against the finest stable
+  // modern-preset run (most particles): the self-convergence error, what resolution and scheme
+  // cost, the reference run itself left out.
+  const RunRecord* finest = nullptr;
+  for (const auto& r : runs)
+    if (r.stable && r.preset == "modern" && (!finest || r.particles > finest->particles)) finest = &r;
+  std::vector<double> err_biesel, err_finest;
+  for (const auto& r : runs) {
+    err_biesel.push_back(r.H1_error_L);
+    err_finest.push_back(finest && &r != finest ? std::abs(r.H1_over_biesel_L / finest->H1_over_biesel_L - 1) : NAN);
+  }
+  auto cheapest_within = [&](const std::vector<double>& err, double tol) -> const RunRecord* {
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (runs[k].stable && std::isfinite(err[k]) && err[k] <= tol) return &runs[k];
+    return nullptr;
+  };
+
+  Verdict v;
+  v.study = "accuracy-cost";
+  v.form = form;
+  io::AtomicTextFile csv(dir + "/accuracy_cost.csv");
+  csv.out() << "study,label,preset,rows,columns,h_over_dx,particles,particle_steps,wall_time_s,stable,H1_over_biesel_L,"
+               "error_vs_biesel_percent,error_vs_finest_modern_percent,nrms_L,thesis_choice\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto& r = runs[k];
+    csv.out() << r.study << ",\"" << r.label << "\"," << r.preset << "," << r.rows << "," << r.columns << "," << r.h_over_dx
+              << "," << r.particles << "," << r.particle_steps << "," << r.wall_time_s << "," << (r.stable ? 1 : 0) << ","
+              << r.H1_over_biesel_L << "," << 100 * err_biesel[k] << "," << 100 * err_finest[k] << "," << r.nrms_L << ","
+              << (thesis_choice(r) ? 1 : 0) << "\n";
+  }
+  csv.commit();
+
+  struct Panel { std::string ylabel; const std::vector<double>* err; };
+  std::ostringstream finest_name;
+  if (finest) finest_name << describe(*finest);
+  const std::vector<Panel> panels{{"|H_1 / H_{Biesel} - 1| at L [%]", &err_biesel},
+                                  {"|H_1 / H_1(" + finest_name.str() + ") - 1| at L [%]", &err_finest}};
+  for (const char* ext : {"png", "pdf"}) {
+    Gnuplot gp;
+    gp << io::figure_output(dir + "/accuracy_cost", ext, 1300, 1200);
+    gp << "set multiplot layout 2,1 title 'What accuracy costs: thesis case 2, first-harmonic height error at L against "
+          "wall time (one thread per run, two runs at a time on 2 cores)'\n"
+       << "set logscale xy\nset grid\nset key outside right\nset yrange [0.1:100]\n";
+    for (std::size_t pi = 0; pi < panels.size(); ++pi) {
+      const auto& err = *panels[pi].err;
+      gp << "unset label\nset title '" << (pi == 0 ? "against linear theory (Biesel)" : "against the finest modern-preset run")
+         << "'\nset ylabel '" << panels[pi].ylabel << "'\n";
+      if (pi + 1 == panels.size()) gp << "set xlabel 'wall time of the run [s]'\n";
+      int label = 1;
+      for (double tol : {0.05, 0.10})
+        if (const RunRecord* r = cheapest_within(err, tol)) {
+          const std::size_t k = static_cast<std::size_t>(r - &runs[0]);
+          gp << "set label " << label << " 'cheapest within " << std::lround(100 * tol) << " %: " << describe(*r)
+             << "' at first " << r->wall_time_s << ", first " << std::max(0.1, 100 * err[k]) << " offset 1.5,"
+             << (label == 1 ? "1.2" : "-1.2") << " font ',10'\n";
+          ++label;
+        }
+      gp << "plot 5 with lines dt 2 lc rgb '#2a9d40' title '5 %', 10 with lines dt 2 lc rgb '#a07010' title '10 %'";
+      struct Series { std::string title, colour; int pt; std::function<bool(const RunRecord&)> in; };
+      const std::vector<Series> series{
+          {"thesis preset, particle count", "#1f5fbf", 7, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "particle-count"; }},
+          {"thesis preset, smoothing length", "#6fa0ff", 5, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "smoothing-length"; }},
+          {"thesis preset, validation", "#404040", 13, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "validation"; }},
+          {"modern preset", "#d04010", 9, [](const RunRecord& r) { return r.preset == "modern"; }},
+      };
+      std::vector<std::vector<std::pair<double, double>>> data;
+      for (const auto& s : series) {
+        std::vector<std::pair<double, double>> pts;
+        for (std::size_t k = 0; k < runs.size(); ++k)
+          if (runs[k].stable && std::isfinite(err[k]) && s.in(runs[k]))
+            pts.emplace_back(runs[k].wall_time_s, std::max(0.1, 100 * err[k]));
+        if (pts.empty()) continue;
+        gp << ", '-' with points pt " << s.pt << " ps 1.6 lc rgb '" << s.colour << "' title '" << s.title << "'";
+        data.push_back(pts);
+      }
+      std::vector<std::pair<double, double>> marks;
+      for (std::size_t k = 0; k < runs.size(); ++k)
+        if (runs[k].stable && std::isfinite(err[k]) && thesis_choice(runs[k]))
+          marks.emplace_back(runs[k].wall_time_s, std::max(0.1, 100 * err[k]));
+      if (!marks.empty()) {
+        gp << ", '-' with points pt 6 ps 3 lw 2 lc rgb '#000000' title 'the thesis choices'";
+        data.push_back(marks);
+      }
+      gp << "\n";
+      for (const auto& d : data) gp.send1d(d);
+    }
+    gp << "unset multiplot\nset output\n";
+  }
+
+  for (std::size_t m = 0; m < 2; ++m) {
+    const auto& err = m == 0 ? err_biesel : err_finest;
+    const std::string against = m == 0 ? "Biesel" : "the finest modern run (" + finest_name.str() + ")";
+    double best = INFINITY;
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (runs[k].stable && std::isfinite(err[k])) best = std::min(best, err[k]);
+    for (double tol : {0.05, 0.10}) {
+      std::ostringstream name;
+      name << "some case-2 run is within " << std::lround(100 * tol) << " % of " << against << " at L";
+      v.metrics.push_back({name.str(), 100 * best, m == 0 ? "Biesel piston transfer function" : "self-convergence",
+                           100 * tol, best <= tol, "%"});
+      std::ostringstream f;
+      f.precision(3);
+      if (const RunRecord* r = cheapest_within(err, tol))
+        f << "The cheapest run within " << std::lround(100 * tol) << " % of " << against << " at L: " << describe(*r) << " ("
+          << r->study << "), " << 100 * err[static_cast<std::size_t>(r - &runs[0])] << " % in " << std::lround(r->wall_time_s)
+          << " s";
+      else
+        f << "No run comes within " << std::lround(100 * tol) << " % of " << against << " at L (best " << 100 * best << " %)";
+      v.findings.push_back(f.str());
+    }
+  }
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (thesis_choice(runs[k]) && runs[k].study == "particle-count") {
+      std::ostringstream f;
+      f.precision(3);
+      f << "The thesis's " << runs[k].columns << "x" << runs[k].rows << ": " << 100 * err_biesel[k] << " % from Biesel, "
+        << 100 * err_finest[k] << " % from the finest modern run, in " << std::lround(runs[k].wall_time_s) << " s";
+      v.findings.push_back(f.str());
+    }
+
+  std::ostringstream tex;
+  tex.precision(3);
+  tex << "% generated by sphflume study accuracy-cost; do not edit\n\\clearpage\n\\section{Accuracy against cost}\n"
+         "\\label{sec:accuracy-cost}\nEvery thesis-case-2 run of Sections~\\ref{sec:validation}, \\ref{sec:smoothing-length} "
+         "and \\ref{sec:particle-count}: the first-harmonic height error at $L$ against the wall time of the run (one "
+         "thread per run, two runs at a time on two cores; the same configuration run by two studies shows the timing "
+         "noise). Case 2 is a strongly nonlinear wave (Ursell number 107): Biesel's linear height is not its exact "
+         "reference, so the error is also given against the finest modern-preset run (the self-convergence error, "
+         "what resolution and scheme cost).\n\\begin{figure}[htbp]\\centering\\includegraphics[width=0.9\\textwidth]{studies/accuracy-cost/"
+         "accuracy_cost.pdf}\\caption{Error against wall time; circled: the thesis's choices.}\\end{figure}\n"
+      << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrrr}\\toprule\n"
+         "run & study & particles & particle-steps & wall [s] & err.\\ Biesel [\\%] & err.\\ finest [\\%] & NRMS $L$\\\\\\midrule\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto& r = runs[k];
+    tex << tex_escape(describe(r)) << (thesis_choice(r) ? " (thesis)" : "") << " & " << r.study << " & " << r.particles
+        << " & " << r.particle_steps << " & " << std::lround(r.wall_time_s) << " & ";
+    if (r.stable) {
+      tex << 100 * err_biesel[k] << " & ";
+      if (std::isfinite(err_finest[k])) tex << 100 * err_finest[k];
+      else tex << "ref.";
+      tex << " & " << r.nrms_L;
+    } else {
+      tex << "\\multicolumn{3}{c}{unstable}";
+    }
+    tex << "\\\\\n";
+  }
+  tex << "\\bottomrule\\end{tabular}\\caption{Every run, cheapest first.}\\end{table}\n" << findings_tex(v.findings);
+  io::write_text_atomically(dir + "/section.tex", tex.str());
+  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+}  // namespace studies

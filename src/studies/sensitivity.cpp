@@ -1,0 +1,292 @@
+// The sensitivity studies of issue 5 (thesis sec. III.1), on thesis case 2
+// (studies/validation/case2.toml: d = 0.4 m, T = 4.1 s, stroke 0.34 m, 20 m tank):
+//   smoothing-length: h/dx = 0.8, 1.0, 1.2 (the thesis's) and 1.5, 2.0, thesis preset, 500 x 10;
+//   particle-count:   250 x 5, 400 x 8, 500 x 10 (the thesis's), 750 x 15 and (full form)
+//                     1000 x 20 with the thesis preset; the modern preset at 500 x 10 and (full)
+//                     750 x 15, 1000 x 20.
+// Metrics as study-validation (first-harmonic height and phase against linear theory, NRMS at
+// each gauge) plus wall time and particle-steps; runs.json feeds study-accuracy-cost.
+#include <gnuplot-iostream.h>
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <cmath>
+#include <sstream>
+
+#include "io/outputs.hpp"
+#include "io/plots.hpp"
+#include "studies/study.hpp"
+#include "studies/wave_validation.hpp"
+
+namespace studies {
+
+namespace {
+
+struct Variant { std::string label, preset; int rows; double h_over_dx; };  // h_over_dx 0: the preset's
+
+Case case_of(const Variant& v) {
+  Case c{v.label, {"scene.preset=\"" + v.preset + "\"", "resolution.particles_per_depth=" + std::to_string(v.rows)}};
+  if (v.h_over_dx > 0) {
+    std::ostringstream s;
+    s << "resolution.smoothing_ratio=" << v.h_over_dx;
+    c.overrides.push_back(s.str());
+  }
+  return c;
+}
+
+struct SweepOutcome {
+  std::vector<CaseResult> res;
+  std::vector<std::vector<GaugeComparison>> cmp;
+  std::vector<RunRecord> records;
+};
+
+SweepOutcome run_variants(const std::string& study, const std::vector<Variant>& vs, int jobs) {
+  // Finest and widest first, so the two parallel runs end together.
+  std::vector<std::size_t> order(vs.size());
+  for (std::size_t k = 0; k < vs.size(); ++k) order[k] = k;
+  auto cost = [&](const Variant& v) { return v.rows * v.rows * v.rows * (v.preset == "modern" ? 3.0 : 1.0) * std::max(1.2, v.h_over_dx); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(vs[a]) > cost(vs[b]); });
+  std::vector<Case> cases;
+  for (std::size_t k : order) cases.push_back(case_of(vs[k]));
+  auto sorted = run_sweep(thesis_case_scene(2), cases, jobs);
+  SweepOutcome o;
+  o.res.resize(vs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) o.res[order[k]] = std::move(sorted[k]);
+  for (const auto& r : o.res) {
+    o.cmp.push_back(compare_with_theory(r));
+    o.records.push_back(record_of(study, r, o.cmp.back()));
+  }
+  return o;
+}
+
+// Metrics of one run: stability, and at each gauge the height, phase and NRMS against theory.
+void add_metrics(Verdict& v, const CaseResult& r, const std::vector<GaugeComparison>& g) {
+  v.particle_steps += r.particle_steps;
+  if (!r.run.health.ok) {
+    v.metrics.push_back({"stable: " + r.c.label, 0, "the run finishes (" + r.run.health.detail + ")", 1, false, ""});
+    return;
+  }
+  v.metrics.push_back({"stable: " + r.c.label, 1, "no NaN, no particle through a wall, density within bounds", 1, true, ""});
+  if (const auto* c = gauge_at(g, 1.0); c && c->ok) {
+    v.metrics.push_back({"first-harmonic height / Biesel - 1 at L, " + r.c.label, 100 * (c->H1_over_biesel - 1),
+                         "Biesel piston transfer function", 10, std::abs(c->H1_over_biesel - 1) <= 0.10, "%"});
+    v.metrics.push_back({"first-harmonic phase error at L, " + r.c.label, c->phase_error_rad,
+                         "linear dispersion relation (k x)", 0.2, std::abs(c->phase_error_rad) <= 0.2, "rad"});
+    v.metrics.push_back({"normalised RMS difference at L, " + r.c.label, c->nrms_linear, "linear theory", 0.25,
+                         c->nrms_linear <= 0.25, ""});
+  }
+}
+
+std::string table_tex(const SweepOutcome& o, const std::string& first_column) {
+  std::ostringstream t;
+  t.precision(3);
+  t << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{lrrrrrrrr}\\toprule\n"
+    << first_column
+    << " & $H_1/H_B$ at $0.5L$ & at $L$ & at $1.5L$ & phase err.\\ $L$ [rad] & NRMS $L$ & particles & "
+       "particle-steps & wall [s]\\\\\\midrule\n";
+  for (std::size_t k = 0; k < o.res.size(); ++k) {
+    const auto& r = o.res[k];
+    t << tex_escape(r.c.label) << " & ";
+    if (!r.run.health.ok) {
+      t << "\\multicolumn{5}{c}{unstable: " << tex_escape(r.run.health.detail.substr(0, 60)) << "}";
+    } else {
+      for (double x : {0.5, 1.0, 1.5}) {
+        const auto* c = gauge_at(o.cmp[k], x);
+        t << (c && c->ok ? c->H1_over_biesel : NAN) << " & ";
+      }
+      const auto* c = gauge_at(o.cmp[k], 1.0);
+      t << (c && c->ok ? c->phase_error_rad : NAN) << " & " << (c && c->ok ? c->nrms_linear : NAN);
+    }
+    t << " & " << r.particles << " & " << r.particle_steps << " & " << std::lround(r.run.wall_time_s) << "\\\\\n";
+  }
+  t << "\\bottomrule\\end{tabular}\n";
+  return t.str();
+}
+
+// Height at each gauge (and at L) against the swept parameter.
+void plot_heights(const std::string& stem, const std::string& title, const std::string& xlabel, const SweepOutcome& o,
+                  const std::vector<double>& xs, const std::vector<std::string>& series_of, bool logx) {
+  std::vector<std::string> series;
+  for (const auto& s : series_of)
+    if (std::find(series.begin(), series.end(), s) == series.end()) series.push_back(s);
+  const char* colours[] = {"#1f5fbf", "#d04010", "#2a9d40"};
+  for (const char* ext : {"png", "pdf"}) {
+    Gnuplot gp;
+    gp << io::figure_output(stem, ext, 1100, 650);
+    gp << "set title '" << title << "'\nset xlabel '" << xlabel << "'\nset ylabel 'H_1 / H_{Biesel}'\nset grid\n"
+       << "set key bottom right\nset yrange [0:1.2]\n" << (logx ? "set logscale x\n" : "")
+       << "set object 1 rect from graph 0, first 0.9 to graph 1, first 1.1 fc rgb '#40a040' fs transparent solid 0.12 noborder\n";
+    gp << "plot 1 with lines dt 2 lc rgb '#808080' title 'Biesel (band: 10 %)'";
+    std::vector<std::vector<std::pair<double, double>>> data;
+    for (const auto& s : series)
+      for (std::size_t gi = 0; gi < 3; ++gi) {
+        std::vector<std::pair<double, double>> pts;
+        std::string gname;
+        for (std::size_t k = 0; k < o.res.size(); ++k) {
+          if (series_of[k] != s || gi >= o.cmp[k].size()) continue;
+          gname = o.cmp[k][gi].gauge;
+          if (o.cmp[k][gi].ok) pts.emplace_back(xs[k], o.cmp[k][gi].H1_over_biesel);
+        }
+        if (pts.empty()) continue;
+        const std::size_t si = &s - &series[0];
+        gp << ", '-' with linespoints lw 2 pt " << (5 + 2 * gi) << " ps 1.2 dt " << (gi + 1) << " lc rgb '"
+           << colours[si % 3] << "' title '" << s << ", gauge " << gname << "'";
+        data.push_back(pts);
+      }
+    gp << "\n";
+    for (const auto& d : data) gp.send1d(d);
+  }
+}
+
+Verdict finish(const std::string& study, Form form, const std::string& dir, const SweepOutcome& o,
+               std::chrono::steady_clock::time_point t0) {
+  Verdict v;
+  v.study = study;
+  v.form = form;
+  for (std::size_t k = 0; k < o.res.size(); ++k) add_metrics(v, o.res[k], o.cmp[k]);
+  write_runs(dir + "/runs.json", o.records);
+  io::AtomicTextFile csv(dir + "/comparison.csv");
+  csv.out() << "run,gauge,x_over_L,periods,H1_over_biesel,phase_error_rad,a2_m,nrms_linear\n";
+  for (std::size_t k = 0; k < o.res.size(); ++k)
+    for (const auto& c : o.cmp[k])
+      csv.out() << '"' << o.res[k].c.label << "\"," << c.gauge << "," << c.x_over_L << "," << c.periods << ","
+                << c.H1_over_biesel << "," << c.phase_error_rad << "," << c.a2_m << "," << c.nrms_linear << "\n";
+  csv.commit();
+  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+// The run of `o` whose height at L is nearest Biesel, among stable ones.
+std::size_t best_run(const SweepOutcome& o, const std::function<bool(std::size_t)>& among) {
+  std::size_t best = o.res.size();
+  for (std::size_t k = 0; k < o.res.size(); ++k)
+    if (among(k) && o.records[k].stable && (best == o.res.size() || o.records[k].H1_error_L < o.records[best].H1_error_L))
+      best = k;
+  return best;
+}
+
+}  // namespace
+
+Verdict run_smoothing_length(const std::string& dir, Form form, int jobs) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rows = form == Form::quick ? 5 : 10;
+  std::vector<Variant> vs;
+  for (double h : {0.8, 1.0, 1.2, 1.5, 2.0}) {
+    std::ostringstream l;
+    l << "h = " << h << " dx";
+    vs.push_back({l.str(), "thesis", rows, h});
+  }
+  const auto o = run_variants("smoothing-length", vs, jobs);
+  Verdict v = finish("smoothing-length", form, dir, o, t0);
+  std::vector<double> xs;
+  for (const auto& x : vs) xs.push_back(x.h_over_dx);
+  std::ostringstream title;
+  title << "Thesis case 2, thesis preset, " << 50 * rows << " x " << rows << ": first-harmonic height against h / dx";
+  plot_heights(dir + "/heights", title.str(), "h / dx", o, xs, std::vector<std::string>(vs.size(), "thesis preset"), false);
+
+  const std::size_t b = best_run(o, [](std::size_t) { return true; });
+  std::ostringstream f;
+  f.precision(3);
+  if (b < o.res.size()) {
+    f << "Nearest Biesel at L: " << o.res[b].c.label << " (height error " << 100 * o.records[b].H1_error_L
+      << " %); the thesis found h = 1.2 dx best: " << (vs[b].h_over_dx == 1.2 ? "this holds here" : "this does not hold here");
+    v.findings.push_back(f.str());
+  }
+  for (std::size_t k = 0; k < o.res.size(); ++k) {
+    std::ostringstream g;
+    g.precision(3);
+    g << o.res[k].c.label << ": ";
+    if (!o.res[k].run.health.ok) g << "unstable (" << o.res[k].run.health.detail << ")";
+    else g << "height error at L " << 100 * o.records[k].H1_error_L << " %, NRMS " << o.records[k].nrms_L << ", "
+           << std::lround(o.res[k].run.wall_time_s) << " s";
+    v.findings.push_back(g.str());
+  }
+  std::ostringstream tex;
+  tex << "% generated by sphflume study smoothing-length; do not edit\n\\clearpage\n\\section{Sensitivity to the smoothing "
+         "length}\n\\label{sec:smoothing-length}\nThesis case 2 (Section~\\ref{sec:validation}) with the thesis preset "
+         "(cubic spline, artificial viscosity $\\alpha = 0.1$, Lennard-Jones walls, staggered lattice) at "
+      << 50 * rows << "~$\\times$~" << rows << " particles, $h/\\Delta x$ = 0.8, 1.0, 1.2 (the thesis's) and 1.5, 2.0.\n"
+      << table_tex(o, "$h$") << "\\caption{First-harmonic height against Biesel at the three gauges, phase and NRMS at $L$, "
+         "and cost.}\\end{table}\n"
+      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{studies/smoothing-length/heights.pdf}"
+         "\\caption{First-harmonic height against $h/\\Delta x$ at the three gauges.}\\end{figure}\n"
+      << findings_tex(v.findings);
+  io::write_text_atomically(dir + "/section.tex", tex.str());
+  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+Verdict run_particle_count(const std::string& dir, Form form, int jobs) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Variant> vs;
+  auto add = [&](const std::string& preset, int rows) {
+    vs.push_back({preset + " preset, " + std::to_string(50 * rows) + " x " + std::to_string(rows), preset, rows, 0});
+  };
+  if (form == Form::quick) {
+    for (int n : {5, 8}) add("thesis", n);
+  } else {
+    for (int n : {5, 8, 10, 15}) add("thesis", n);
+    add("modern", 10);
+    if (form == Form::full) {
+      add("thesis", 20);
+      add("modern", 15);
+      add("modern", 20);
+    }
+  }
+  const auto o = run_variants("particle-count", vs, jobs);
+  Verdict v = finish("particle-count", form, dir, o, t0);
+  std::vector<double> xs;
+  std::vector<std::string> series;
+  for (const auto& x : vs) {
+    xs.push_back(x.rows);
+    series.push_back(x.preset + " preset");
+  }
+  plot_heights(dir + "/heights", "Thesis case 2: first-harmonic height against the particles per depth (columns = 50 x rows)",
+               "particles per depth", o, xs, series, true);
+
+  for (const std::string preset : {"thesis", "modern"}) {
+    const std::size_t b = best_run(o, [&](std::size_t k) { return vs[k].preset == preset; });
+    if (b == o.res.size()) continue;
+    std::ostringstream f;
+    f.precision(3);
+    f << preset << " preset: nearest Biesel at L with " << vs[b].rows * 50 << " x " << vs[b].rows << " (height error "
+      << 100 * o.records[b].H1_error_L << " %, " << std::lround(o.res[b].run.wall_time_s) << " s); errors by count:";
+    for (std::size_t k = 0; k < vs.size(); ++k)
+      if (vs[k].preset == preset)
+        f << " " << vs[k].rows * 50 << "x" << vs[k].rows << " "
+          << (o.records[k].stable ? 100 * o.records[k].H1_error_L : NAN) << " %";
+    v.findings.push_back(f.str());
+  }
+  // Case 2 is strongly nonlinear (Ursell 107): Biesel is not its exact reference. The finest
+  // modern run is the other yardstick (self-convergence).
+  std::size_t finest = vs.size();
+  for (std::size_t k = 0; k < vs.size(); ++k)
+    if (vs[k].preset == "modern" && o.records[k].stable && (finest == vs.size() || vs[k].rows > vs[finest].rows)) finest = k;
+  if (finest < vs.size()) {
+    std::ostringstream f;
+    f.precision(3);
+    f << "Against the finest modern run (" << vs[finest].rows * 50 << " x " << vs[finest].rows << ", H1 at L "
+      << o.records[finest].H1_over_biesel_L << " x Biesel):";
+    for (std::size_t k = 0; k < vs.size(); ++k)
+      if (k != finest && o.records[k].stable)
+        f << " " << vs[k].preset << " " << vs[k].rows * 50 << "x" << vs[k].rows << " "
+          << 100 * (o.records[k].H1_over_biesel_L / o.records[finest].H1_over_biesel_L - 1) << " %";
+    v.findings.push_back(f.str());
+  }
+  std::ostringstream tex;
+  tex << "% generated by sphflume study particle-count; do not edit\n\\clearpage\n\\section{Sensitivity to the particle "
+         "count}\n\\label{sec:particle-count}\nThesis case 2 at the thesis's 250~$\\times$~5, 400~$\\times$~8 and "
+         "500~$\\times$~10 particles (columns over the 20~m tank $\\times$ rows over the depth) and finer, with the thesis "
+         "preset, and the modern preset beside it.\n"
+      << table_tex(o, "run") << "\\caption{First-harmonic height against Biesel at the three gauges, phase and NRMS at $L$, "
+         "and cost.}\\end{table}\n"
+      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{studies/particle-count/heights.pdf}"
+         "\\caption{First-harmonic height against the particles per depth.}\\end{figure}\n"
+      << findings_tex(v.findings);
+  io::write_text_atomically(dir + "/section.tex", tex.str());
+  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+}  // namespace studies

@@ -1,0 +1,224 @@
+#include "studies/wave_validation.hpp"
+
+#include <gnuplot-iostream.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "io/outputs.hpp"
+#include "io/plots.hpp"
+#include "waves/dispersion.hpp"
+#include "waves/harmonics.hpp"
+#include "waves/wavemaker.hpp"
+
+namespace studies {
+
+std::string thesis_case_scene(int n) { return "studies/validation/case" + std::to_string(n) + ".toml"; }
+
+namespace {
+struct Wave { waves::LinearWave w; double a; };
+Wave wave_of(const flume::FlumeSpec& s) {
+  const auto w = waves::dispersion(s.depth_m, s.wavemaker.period_s, s.g_mps2);
+  return {w, 0.5 * s.wavemaker.stroke_m * waves::piston_height_over_stroke(w.kh)};
+}
+double wrap(double a) { return a - 2 * std::numbers::pi * std::round(a / (2 * std::numbers::pi)); }
+}  // namespace
+
+double linear_elevation(const flume::FlumeSpec& s, double x, double t) {
+  const auto [w, a] = wave_of(s);
+  return a * std::cos(w.k * x - w.omega * t);
+}
+
+double stokes2_elevation(const flume::FlumeSpec& s, double x, double t) {
+  const auto [w, a] = wave_of(s);
+  return waves::stokes2_elevation(a, w.k, s.depth_m, w.k * x - w.omega * t);
+}
+
+std::vector<GaugeComparison> compare_with_theory(const CaseResult& r) {
+  std::vector<GaugeComparison> out;
+  const auto& s = r.spec;
+  const auto [w, a] = wave_of(s);
+  const double T = s.wavemaker.period_s, ramp = s.wavemaker.ramp_periods * T;
+  const bool sponge = s.absorber.type == "sponge";
+  for (std::size_t g = 0; g < s.gauges.size(); ++g) {
+    GaugeComparison c;
+    c.gauge = s.gauges[g].name;
+    c.x_m = s.gauges[g].x_m;
+    c.x_over_L = c.x_m / w.wavelength_m;
+    c.biesel_m = 2 * a;
+    c.a2_stokes_m = waves::stokes2_second_harmonic(a, w.k, s.depth_m);
+    if (!r.run.health.ok || g >= r.eta.size() || r.t.empty()) {
+      c.why = r.run.health.ok ? "no record" : r.run.health.detail;
+      out.push_back(c);
+      continue;
+    }
+    const double from = c.x_m / w.group_celerity_mps + ramp + T;
+    const double to = sponge ? r.t.back() : std::min(r.t.back(), (2 * s.length_m - c.x_m) / w.group_celerity_mps);
+    c.periods = static_cast<int>(std::floor((to - from) / T + 1e-9));
+    if (c.periods < 1) {
+      c.why = "no whole steady period in the record";
+      out.push_back(c);
+      continue;
+    }
+    c.t_from_s = from;
+    c.t_to_s = from + c.periods * T;
+    const auto h = waves::harmonic_analysis(r.t, r.eta[g], T, c.t_from_s, c.t_to_s, 4);
+    c.H1_m = 2 * h.amplitude[0];
+    c.H1_over_biesel = c.H1_m / c.biesel_m;
+    // eta_lin = a cos(omega t - k x): the first harmonic's phase should be k x.
+    c.phase_error_rad = wrap(h.phase[0] - w.k * c.x_m);
+    c.a2_m = h.amplitude[1];
+    double d_lin = 0, d_st = 0, n_lin = 0, n_st = 0;
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+      if (r.t[i] < c.t_from_s - 1e-9 || r.t[i] > c.t_to_s + 1e-9) continue;
+      const double el = linear_elevation(s, c.x_m, r.t[i]), es = stokes2_elevation(s, c.x_m, r.t[i]);
+      d_lin += (r.eta[g][i] - el) * (r.eta[g][i] - el);
+      d_st += (r.eta[g][i] - es) * (r.eta[g][i] - es);
+      n_lin += el * el;
+      n_st += es * es;
+    }
+    c.nrms_linear = std::sqrt(d_lin / n_lin);
+    c.nrms_stokes2 = std::sqrt(d_st / n_st);
+    c.ok = true;
+    out.push_back(c);
+  }
+  return out;
+}
+
+const GaugeComparison* gauge_at(const std::vector<GaugeComparison>& g, double x_over_L) {
+  const GaugeComparison* best = nullptr;
+  for (const auto& c : g)
+    if (!best || std::abs(c.x_over_L - x_over_L) < std::abs(best->x_over_L - x_over_L)) best = &c;
+  return best && std::abs(best->x_over_L - x_over_L) < 0.05 ? best : nullptr;
+}
+
+nlohmann::json RunRecord::to_json() const {
+  return {{"study", study}, {"label", label}, {"preset", preset}, {"case", thesis_case}, {"rows", rows},
+          {"columns", columns}, {"h_over_dx", h_over_dx}, {"spacing_m", spacing_m}, {"particles", particles},
+          {"steps", steps}, {"particle_steps", particle_steps}, {"wall_time_s", wall_time_s}, {"stable", stable},
+          {"H1_over_biesel_L", H1_over_biesel_L}, {"H1_error_L", H1_error_L}, {"phase_error_L_rad", phase_error_L_rad}, {"nrms_L", nrms_L}};
+}
+
+RunRecord RunRecord::from_json(const nlohmann::json& j) {
+  RunRecord r;
+  r.study = j.at("study");
+  r.label = j.at("label");
+  r.preset = j.at("preset");
+  r.thesis_case = j.at("case");
+  r.rows = j.at("rows");
+  r.columns = j.at("columns");
+  r.h_over_dx = j.at("h_over_dx");
+  r.spacing_m = j.at("spacing_m");
+  r.particles = j.at("particles");
+  r.steps = j.at("steps");
+  r.particle_steps = j.at("particle_steps");
+  r.wall_time_s = j.at("wall_time_s");
+  r.stable = j.at("stable");
+  r.H1_over_biesel_L = j.at("H1_over_biesel_L");
+  r.H1_error_L = j.at("H1_error_L");
+  r.phase_error_L_rad = j.at("phase_error_L_rad");
+  r.nrms_L = j.at("nrms_L");
+  return r;
+}
+
+RunRecord record_of(const std::string& study, const CaseResult& r, const std::vector<GaugeComparison>& g) {
+  RunRecord o;
+  o.study = study;
+  o.label = r.c.label;
+  o.preset = r.spec.preset.empty() ? "custom" : r.spec.preset;
+  o.thesis_case = r.spec.depth_m > 0.6 ? 1 : 2;
+  o.rows = static_cast<int>(std::lround(r.spec.depth_m / r.spec.spacing_m));
+  o.columns = static_cast<int>(std::lround(r.spec.length_m / r.spec.spacing_m));
+  o.h_over_dx = r.spec.smoothing_ratio;
+  o.spacing_m = r.spec.spacing_m;
+  o.particles = r.particles;
+  o.steps = r.run.steps;
+  o.particle_steps = r.particle_steps;
+  o.wall_time_s = r.run.wall_time_s;
+  o.stable = r.run.health.ok;
+  if (const auto* at = gauge_at(g, 1.0); at && at->ok) {
+    o.H1_over_biesel_L = at->H1_over_biesel;
+    o.H1_error_L = std::abs(at->H1_over_biesel - 1);
+    o.phase_error_L_rad = at->phase_error_rad;
+    o.nrms_L = at->nrms_linear;
+  } else {
+    o.stable = false;
+  }
+  return o;
+}
+
+void write_runs(const std::string& path, const std::vector<RunRecord>& runs) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& r : runs) j.push_back(r.to_json());
+  io::write_text_atomically(path, j.dump(2) + "\n");
+  std::string csv_path = path.substr(0, path.size() - 5) + ".csv";
+  io::AtomicTextFile csv(csv_path);
+  csv.out() << "study,label,preset,case,rows,columns,h_over_dx,spacing_m,particles,steps,particle_steps,wall_time_s,"
+               "stable,H1_over_biesel_L,H1_error_L,phase_error_L_rad,nrms_L\n";
+  for (const auto& r : runs)
+    csv.out() << r.study << ",\"" << r.label << "\"," << r.preset << "," << r.thesis_case << "," << r.rows << ","
+              << r.columns << "," << r.h_over_dx << "," << r.spacing_m << "," << r.particles << "," << r.steps << ","
+              << r.particle_steps << "," << r.wall_time_s << "," << (r.stable ? 1 : 0) << "," << r.H1_over_biesel_L << "," << r.H1_error_L << ","
+              << r.phase_error_L_rad << "," << r.nrms_L << "\n";
+  csv.commit();
+}
+
+void plot_elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
+                                   const std::vector<GaugeComparison>& g, bool stokes2) {
+  const auto& s = r.spec;
+  const double T = s.wavemaker.period_s, H = g.empty() ? 1 : g.front().biesel_m;
+  for (const char* ext : {"png", "pdf"}) {
+    Gnuplot gp;
+    gp << io::figure_output(stem, ext, 1300, 300 * std::max<std::size_t>(1, g.size()) + 80);
+    gp << "set multiplot layout " << std::max<std::size_t>(1, g.size()) << ",1 title '" << title << "'\n";
+    gp << "set grid\nset key outside right\nset ylabel '{/Symbol h} / H_B'\nset yrange [-0.8:1.2]\n"
+       << "set style fill transparent solid 0.12 noborder\n";
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      if (k + 1 == g.size()) gp << "set xlabel 't / T'\n";
+      std::ostringstream lab;
+      lab.precision(3);
+      lab << "gauge " << g[k].gauge << " (x = " << g[k].x_m << " m)";
+      if (g[k].ok)
+        lab << ": H_1/H_B = " << g[k].H1_over_biesel << ", phase error " << g[k].phase_error_rad << " rad, NRMS "
+            << g[k].nrms_linear;
+      gp << "set title '" << lab.str() << "'\n";
+      std::vector<std::pair<double, double>> sph, lin, st;
+      for (std::size_t i = 0; k < r.eta.size() && i < r.t.size(); ++i) {
+        sph.emplace_back(r.t[i] / T, r.eta[k][i] / H);
+        lin.emplace_back(r.t[i] / T, io::linear_theory_elevation(s, g[k].x_m, r.t[i]) / H);
+        if (r.t[i] >= g[k].t_from_s) st.emplace_back(r.t[i] / T, stokes2_elevation(s, g[k].x_m, r.t[i]) / H);
+      }
+      gp << "plot '-' using 1:(-0.8):(1.2) with filledcurves lc rgb '#40a040' title 'steady window', "
+            "'-' with lines lw 2 lc rgb '#1f5fbf' title 'SPH', "
+            "'-' with lines lw 1.5 dt 2 lc rgb '#d04010' title 'linear (Biesel, dispersion)'";
+      if (stokes2) gp << ", '-' with lines lw 1.2 dt 3 lc rgb '#202020' title 'Stokes 2nd order'";
+      gp << "\n";
+      std::vector<std::tuple<double, double, double>> band;
+      if (g[k].ok) band = {{g[k].t_from_s / T, -0.8, 1.2}, {g[k].t_to_s / T, -0.8, 1.2}};
+      else band = {{0, 0, 0}};
+      gp.send1d(band);
+      gp.send1d(sph);
+      gp.send1d(lin);
+      if (stokes2) gp.send1d(st);
+    }
+    gp << "unset multiplot\nset output\n";
+  }
+}
+
+std::string tex_escape(const std::string& s) {
+  std::string e;
+  for (char ch : s) {
+    if (ch == '%' || ch == '&' || ch == '#' || ch == '_') e += '\\';
+    e += ch;
+  }
+  return e;
+}
+
+std::string findings_tex(const std::vector<std::string>& findings) {
+  std::string t = "\\begin{itemize}\n";
+  for (const auto& f : findings) t += "\\item " + tex_escape(f) + "\n";
+  return t + "\\end{itemize}\n";
+}
+
+}  // namespace studies

@@ -1,0 +1,77 @@
+// What the validation and sensitivity studies share (issue 5): the thesis's two validation
+// cases as base scenes, the comparison of a run's gauge records with wave theory, and one
+// record per run (accuracy and cost) that study-accuracy-cost gathers.
+//
+// Case 1 (studies/validation/case1.toml): d = 0.8 m, T = 2 s, stroke 0.1 m, gauges L, 1.5L, 2L.
+// Case 2 (studies/validation/case2.toml): d = 0.4 m, T = 4.1 s, stroke 0.34 m, gauges 0.5L, L, 1.5L.
+//
+// The steady window at a gauge opens one period after the ramped wave front has passed it
+// (front at the group celerity: x / c_g + ramp + T) and closes at the end of the record when
+// the far end is a sponge (its reflection, Kr ~ 0.03, is what the comparison then carries), or
+// when the wave reflected by a plain far wall arrives ((2 L_tank - x) / c_g); whole periods.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "studies/study.hpp"
+
+namespace studies {
+
+std::string thesis_case_scene(int case_number);  // "studies/validation/case<N>.toml"
+
+// Steady progressive wave of linear theory at x, t: (H_B / 2) cos(k x - omega t), H_B Biesel's
+// height for the piston's stroke (Dean & Dalrymple 1991, eq. 6.23).
+double linear_elevation(const flume::FlumeSpec& spec, double x_m, double t_s);
+// Stokes second order (Dean & Dalrymple 1991, eq. 11.36) with the same first harmonic.
+double stokes2_elevation(const flume::FlumeSpec& spec, double x_m, double t_s);
+
+struct GaugeComparison {
+  std::string gauge;
+  double x_m = 0, x_over_L = 0;
+  double t_from_s = 0, t_to_s = 0;
+  int periods = 0;
+  double H1_m = 0, biesel_m = 0, H1_over_biesel = 0;  // first-harmonic height (2 a_1)
+  double phase_error_rad = 0;  // phase of the first harmonic minus k x, in (-pi, pi]; > 0: SPH lags
+  double a2_m = 0, a2_stokes_m = 0;  // second-harmonic amplitude, measured and Stokes's bound one
+  double nrms_linear = 0;  // sqrt(sum (eta - eta_lin)^2 / sum eta_lin^2) over the window
+  double nrms_stokes2 = 0;
+  bool ok = false;
+  std::string why;  // when not ok
+};
+std::vector<GaugeComparison> compare_with_theory(const CaseResult& r);
+
+// The gauge nearest x = x_over_L wavelengths, or nullptr.
+const GaugeComparison* gauge_at(const std::vector<GaugeComparison>& g, double x_over_L);
+
+// One run of a validation or sensitivity study: what it cost and how far it is from theory at
+// the gauge at 1 L. Written to runs.json; study-accuracy-cost reads it back.
+struct RunRecord {
+  std::string study, label, preset;
+  int thesis_case = 0, rows = 0, columns = 0;
+  double h_over_dx = 0, spacing_m = 0;
+  std::size_t particles = 0;
+  long steps = 0;
+  double particle_steps = 0, wall_time_s = 0;
+  bool stable = false;
+  double H1_over_biesel_L = 0;  // H1 / H_Biesel at the gauge at 1 L
+  double H1_error_L = 0;        // |H1 / H_Biesel - 1| there
+  double phase_error_L_rad = 0;
+  double nrms_L = 0;
+  nlohmann::json to_json() const;
+  static RunRecord from_json(const nlohmann::json& j);
+};
+RunRecord record_of(const std::string& study, const CaseResult& r, const std::vector<GaugeComparison>& g);
+void write_runs(const std::string& path, const std::vector<RunRecord>& runs);  // runs.json + runs.csv beside it
+
+// Fig. 9 of the thesis: eta / H_B against t / T at each gauge, SPH and theory (linear, and
+// Stokes second order when `stokes2`), the steady window shaded. Writes <stem>.png and .pdf.
+void plot_elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
+                                   const std::vector<GaugeComparison>& g, bool stokes2);
+
+// LaTeX helpers for the sections.
+std::string tex_escape(const std::string& s);
+std::string findings_tex(const std::vector<std::string>& findings);
+
+}  // namespace studies
