@@ -9,7 +9,7 @@ pkgs=(build-essential cmake pkg-config
       libtomlplusplus-dev libcli11-dev nlohmann-json3-dev)
 if [ "${1:-}" = "report" ]; then
   pkgs+=(latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra
-         texlive-fonts-recommended poppler-utils)
+         texlive-fonts-recommended lmodern poppler-utils)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

@@ -103,17 +103,19 @@ Verdict run_accuracy_cost(const std::string& dir, Form form, int /*jobs*/) {
     gp << io::figure_output(dir + "/accuracy_cost", ext, 1300, 1200);
     gp << "set multiplot layout 2,1 title 'What accuracy costs: thesis case 2, first-harmonic height error at L against "
           "wall time (one thread per run, two runs at a time on 2 cores)'\n"
-       << "set logscale xy\nset grid\nset key outside right\nset yrange [0.1:100]\n";
+       << "set logscale xy\nset grid\nset key outside right\nset yrange [0.1:100]\nset xrange [10:3000]\n";
     for (std::size_t pi = 0; pi < panels.size(); ++pi) {
       const auto& err = *panels[pi].err;
       gp << "unset label\nset title '" << (pi == 0 ? "against linear theory (Biesel)" : "against the finest modern-preset run")
          << "'\nset ylabel '" << panels[pi].ylabel << "'\n";
       if (pi + 1 == panels.size()) gp << "set xlabel 'wall time of the run [s]'\n";
       int label = 1;
+      const RunRecord* within5 = cheapest_within(err, 0.05);
       for (double tol : {0.05, 0.10})
         if (const RunRecord* r = cheapest_within(err, tol)) {
+          if (tol > 0.05 && r == within5) continue;  // one label when the same run meets both
           const std::size_t k = static_cast<std::size_t>(r - &runs[0]);
-          gp << "set label " << label << " 'cheapest within " << std::lround(100 * tol) << " %: " << describe(*r)
+          gp << "set label " << label << " 'cheapest within " << (tol <= 0.05 && r == cheapest_within(err, 0.10) ? "5 % (and 10 %)" : std::to_string(std::lround(100 * tol)) + " %") << ": " << describe(*r)
              << "' at first " << r->wall_time_s << ", first " << std::max(0.1, 100 * err[k]) << " offset 1.5,"
              << (label == 1 ? "1.2" : "-1.2") << " font ',10'\n";
           ++label;

@@ -137,8 +137,8 @@ Verdict run_profiles(const std::string& dir, Form form, int jobs) {
     const std::string which = "case " + std::to_string(c);
     const double L_err = 100 * (L_sph / L - 1);
     // The wavelength must follow the dispersion relation within 3 % (a 0.2 rad phase error per
-    // wavelength). Case 2 (Ursell 107) is a cnoidal wave, longer than the linear one by
-    // amplitude dispersion: linear theory is not its reference, and the metric says by how much.
+    // wavelength). For case 2 (Ursell 107, a cnoidal wave) linear theory is only approximate:
+    // the metrics say by how much it departs.
     v.metrics.push_back({"wavelength (celerity x T) from the profiles / linear - 1, " + which, L_err,
                          "linear dispersion relation", 3.0, std::abs(L_err) <= 3.0, "%"});
     v.metrics.push_back({"envelope height from the profiles / Biesel - 1, " + which, 100 * (H_sph / HB - 1),
@@ -148,8 +148,8 @@ Verdict run_profiles(const std::string& dir, Form form, int jobs) {
     f << which << ": wavelength (celerity x T) from the profiles " << L_sph << " m against " << L << " m (" << L_err
       << " %), height of the envelope " << H_sph << " m against Biesel " << HB << " m";
     if (c == 2)
-      f << "; a wave this nonlinear (H/d = 0.27) travels faster than linear theory says (solitary-wave celerity "
-           "sqrt(g (d + H)) is " << 100 * (std::sqrt(1 + HB / r.spec.depth_m) - 1) << " % above sqrt(g d))";
+      f << "; at Ursell 107 the wave is cnoidal (sharp crests, long flat troughs): its crest-to-trough height is not "
+           "the linear height, while its pattern travels at " << (std::abs(L_err) <= 3.0 ? "the linear celerity within 3 %" : "a celerity other than the linear one");
     v.findings.push_back(f.str());
 
     // The figure: one line per T/8, offset by a fixed fraction of the wave height.
