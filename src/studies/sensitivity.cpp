@@ -131,6 +131,8 @@ void plot_heights(const std::string& stem, const std::string& title, const std::
     gp << io::figure_output(stem, ext, 1100, 650);
     gp << "set title '" << title << "'\nset xlabel '" << xlabel << "'\nset ylabel 'H_1 / H_{Biesel}'\nset grid\n"
        << "set key bottom right\nset yrange [0:1.2]\n" << (logx ? "set logscale x\n" : "")
+       << "set xrange [" << *std::min_element(xs.begin(), xs.end()) * (logx ? 0.8 : 1.0) - (logx ? 0.0 : 0.1) << ":"
+       << *std::max_element(xs.begin(), xs.end()) * (logx ? 1.25 : 1.0) + (logx ? 0.0 : 0.1) << "]\n"
        << "set object 1 rect from graph 0, first 0.9 to graph 1, first 1.1 fc rgb '#40a040' fs transparent solid 0.12 noborder\n";
     gp << "plot 1 with lines dt 2 lc rgb '#808080' title 'Biesel (band: 10 %)'";
     std::vector<std::vector<std::pair<double, double>>> data;
