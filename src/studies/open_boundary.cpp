@@ -266,13 +266,7 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
     tex << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/open-boundary-type/types.pdf}"
            "\\caption{The three open-boundary structures as built (sphflume's own definitions: the thesis gives no "
            "drawing): vertical plates, horizontal plates and a lattice of single wall particles.}\\end{figure}\n";
-  tex << "\\begin{itemize}\n";
-  for (const auto& f : v.findings) {
-    std::string e;
-    for (char ch : f) e += ch == '%' ? std::string("\\%") : std::string(1, ch);
-    tex << "\\item " << e << "\n";
-  }
-  tex << "\\end{itemize}\n";
+  tex << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
   v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;

@@ -90,4 +90,19 @@ int write_verdict(const std::string& dir, const Verdict& v) {
   return all ? 0 : 4;
 }
 
+std::string tex_escape(const std::string& s) {
+  std::string e;
+  for (char ch : s) {
+    if (ch == '%' || ch == '&' || ch == '#' || ch == '_') e += '\\';
+    e += ch;
+  }
+  return e;
+}
+
+std::string findings_tex(const std::vector<std::string>& findings) {
+  std::string t = "\\begin{itemize}\n";
+  for (const auto& f : findings) t += "\\item " + tex_escape(f) + "\n";
+  return t + "\\end{itemize}\n";
+}
+
 }  // namespace studies

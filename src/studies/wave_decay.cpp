@@ -178,13 +178,7 @@ Verdict run_wave_decay(const std::string& dir, Form form, int jobs) {
          "\\caption{Wave height along the flume against Biesel's.}\\end{figure}\n"
       << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.7\\textwidth]{studies/wave-decay/decay_cost.pdf}\n"
          "\\caption{What accuracy costs: decay per wavelength against wall time.}\\end{figure}\n"
-      << "\\begin{itemize}\n";
-  for (const auto& f : v.findings) {
-    std::string e;
-    for (char ch : f) e += (ch == '%' ? std::string("\\%") : std::string(1, ch));
-    tex << "\\item " << e << "\n";
-  }
-  tex << "\\end{itemize}\n";
+      << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
   v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;

@@ -17,28 +17,28 @@ namespace studies {
 std::string thesis_case_scene(int n) { return "studies/validation/case" + std::to_string(n) + ".toml"; }
 
 namespace {
-struct Wave { waves::LinearWave w; double a; };
-Wave wave_of(const flume::FlumeSpec& s) {
-  const auto w = waves::dispersion(s.depth_m, s.wavemaker.period_s, s.g_mps2);
-  return {w, 0.5 * s.wavemaker.stroke_m * waves::piston_height_over_stroke(w.kh)};
-}
+// The steady progressive wave of linear theory for the scene's piston: (H_B / 2) cos(k x - omega t),
+// H_B Biesel's height for the stroke (Dean & Dalrymple 1991, eq. 6.23), and its Stokes
+// second-order counterpart with the same first harmonic (eq. 11.36). Solved once per scene.
+struct Wave {
+  waves::LinearWave w;
+  double a, depth;
+  explicit Wave(const flume::FlumeSpec& s)
+      : w(waves::dispersion(s.depth_m, s.wavemaker.period_s, s.g_mps2)),
+        a(0.5 * s.wavemaker.stroke_m * waves::piston_height_over_stroke(w.kh)),
+        depth(s.depth_m) {}
+  double linear(double x, double t) const { return a * std::cos(w.k * x - w.omega * t); }
+  double stokes2(double x, double t) const { return waves::stokes2_elevation(a, w.k, depth, w.k * x - w.omega * t); }
+};
 double wrap(double a) { return a - 2 * std::numbers::pi * std::round(a / (2 * std::numbers::pi)); }
 }  // namespace
-
-double linear_elevation(const flume::FlumeSpec& s, double x, double t) {
-  const auto [w, a] = wave_of(s);
-  return a * std::cos(w.k * x - w.omega * t);
-}
-
-double stokes2_elevation(const flume::FlumeSpec& s, double x, double t) {
-  const auto [w, a] = wave_of(s);
-  return waves::stokes2_elevation(a, w.k, s.depth_m, w.k * x - w.omega * t);
-}
 
 std::vector<GaugeComparison> compare_with_theory(const CaseResult& r) {
   std::vector<GaugeComparison> out;
   const auto& s = r.spec;
-  const auto [w, a] = wave_of(s);
+  const Wave wave(s);
+  const auto& w = wave.w;
+  const double a = wave.a;
   const double T = s.wavemaker.period_s, ramp = s.wavemaker.ramp_periods * T;
   const bool sponge = s.absorber.type == "sponge";
   for (std::size_t g = 0; g < s.gauges.size(); ++g) {
@@ -72,7 +72,7 @@ std::vector<GaugeComparison> compare_with_theory(const CaseResult& r) {
     double d_lin = 0, d_st = 0, n_lin = 0, n_st = 0;
     for (std::size_t i = 0; i < r.t.size(); ++i) {
       if (r.t[i] < c.t_from_s - 1e-9 || r.t[i] > c.t_to_s + 1e-9) continue;
-      const double el = linear_elevation(s, c.x_m, r.t[i]), es = stokes2_elevation(s, c.x_m, r.t[i]);
+      const double el = wave.linear(c.x_m, r.t[i]), es = wave.stokes2(c.x_m, r.t[i]);
       d_lin += (r.eta[g][i] - el) * (r.eta[g][i] - el);
       d_st += (r.eta[g][i] - es) * (r.eta[g][i] - es);
       n_lin += el * el;
@@ -168,6 +168,7 @@ void plot_elevation_against_theory(const std::string& stem, const std::string& t
                                    const std::vector<GaugeComparison>& g, bool stokes2) {
   const auto& s = r.spec;
   const double T = s.wavemaker.period_s, H = g.empty() ? 1 : g.front().biesel_m;
+  const Wave wave(s);
   for (const char* ext : {"png", "pdf"}) {
     Gnuplot gp;
     gp << io::figure_output(stem, ext, 1300, 300 * std::max<std::size_t>(1, g.size()) + 80);
@@ -187,7 +188,7 @@ void plot_elevation_against_theory(const std::string& stem, const std::string& t
       for (std::size_t i = 0; k < r.eta.size() && i < r.t.size(); ++i) {
         sph.emplace_back(r.t[i] / T, r.eta[k][i] / H);
         lin.emplace_back(r.t[i] / T, io::linear_theory_elevation(s, g[k].x_m, r.t[i]) / H);
-        if (r.t[i] >= g[k].t_from_s) st.emplace_back(r.t[i] / T, stokes2_elevation(s, g[k].x_m, r.t[i]) / H);
+        if (r.t[i] >= g[k].t_from_s) st.emplace_back(r.t[i] / T, wave.stokes2(g[k].x_m, r.t[i]) / H);
       }
       gp << "plot '-' using 1:(-0.8):(1.2) with filledcurves lc rgb '#40a040' title 'steady window', "
             "'-' with lines lw 2 lc rgb '#1f5fbf' title 'SPH', "
@@ -204,21 +205,6 @@ void plot_elevation_against_theory(const std::string& stem, const std::string& t
     }
     gp << "unset multiplot\nset output\n";
   }
-}
-
-std::string tex_escape(const std::string& s) {
-  std::string e;
-  for (char ch : s) {
-    if (ch == '%' || ch == '&' || ch == '#' || ch == '_') e += '\\';
-    e += ch;
-  }
-  return e;
-}
-
-std::string findings_tex(const std::vector<std::string>& findings) {
-  std::string t = "\\begin{itemize}\n";
-  for (const auto& f : findings) t += "\\item " + tex_escape(f) + "\n";
-  return t + "\\end{itemize}\n";
 }
 
 }  // namespace studies

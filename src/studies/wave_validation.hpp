@@ -21,12 +21,6 @@ namespace studies {
 
 std::string thesis_case_scene(int case_number);  // "studies/validation/case<N>.toml"
 
-// Steady progressive wave of linear theory at x, t: (H_B / 2) cos(k x - omega t), H_B Biesel's
-// height for the piston's stroke (Dean & Dalrymple 1991, eq. 6.23).
-double linear_elevation(const flume::FlumeSpec& spec, double x_m, double t_s);
-// Stokes second order (Dean & Dalrymple 1991, eq. 11.36) with the same first harmonic.
-double stokes2_elevation(const flume::FlumeSpec& spec, double x_m, double t_s);
-
 struct GaugeComparison {
   std::string gauge;
   double x_m = 0, x_over_L = 0;
@@ -70,8 +64,5 @@ void write_runs(const std::string& path, const std::vector<RunRecord>& runs);  /
 void plot_elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
                                    const std::vector<GaugeComparison>& g, bool stokes2);
 
-// LaTeX helpers for the sections.
-std::string tex_escape(const std::string& s);
-std::string findings_tex(const std::vector<std::string>& findings);
 
 }  // namespace studies
