@@ -24,6 +24,7 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # The library: solver core, flume, wave theory, input/output. The CLI and tests link it.
 add_library(sphflume_core STATIC
   src/sph/neighbour_grid.cpp
+  src/sph/neighbour_list.cpp
   src/sph/solver.cpp
   src/flume/flume_builder.cpp
   src/flume/gauges.cpp
@@ -83,6 +84,7 @@ sphflume_test(test_flume_builder tests/unit/test_flume_builder.cpp)
 sphflume_test(test_integrators tests/unit/test_integrators.cpp)
 sphflume_test(test_gauges tests/unit/test_gauges.cpp)
 sphflume_test(test_scene_errors tests/unit/test_scene_errors.cpp)
+sphflume_test(test_run_cache tests/unit/test_run_cache.cpp)
 sphflume_test(test_still_tank tests/regression/test_still_tank.cpp)
 sphflume_test(test_piston_wave tests/regression/test_piston_wave.cpp)
 sphflume_test(test_determinism tests/regression/test_determinism.cpp)

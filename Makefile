@@ -61,7 +61,7 @@ studies:
 # A study's exit code 4 means it ran and some metric misses its tolerance: its verdict.json
 # says which; that is a result, not a failure of make.
 $(addprefix study-,$(STUDIES)): study-%: build
-	@$(SPHFLUME) study $* --out $(OUT)/studies/$* $(FORM); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
+	@$(SPHFLUME) study $* --out $(OUT)/studies/$* --cache $(OUT)/cache/runs $(FORM); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
 
 ACCURACY_SOURCES = validation smoothing-length particle-count
 study-accuracy-cost: $(foreach s,$(ACCURACY_SOURCES),$(OUT)/studies/$(s)/runs.json)

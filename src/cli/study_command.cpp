@@ -9,8 +9,8 @@ namespace cli {
 
 namespace {
 struct StudyArgs {
-  std::string name, out;
-  bool quick = false, full = false, list = false;
+  std::string name, out, cache = "out/cache/runs";
+  bool quick = false, full = false, list = false, no_cache = false;
   int jobs = 2;
 };
 }  // namespace
@@ -23,7 +23,11 @@ Action add_study_command(CLI::App& app) {
   s->add_option("--out", a->out, "Output directory (default out/studies/NAME)");
   auto* q = s->add_flag("--quick", a->quick, "The CI-sized form (shorter flume or fewer runs, coarser)");
   s->add_flag("--full", a->full, "The full form: adds the finest resolutions (hours)")->excludes(q);
-  s->add_option("--jobs", a->jobs, "Runs in parallel, one thread each (default 2)")->check(CLI::Range(1, 64));
+  s->add_option("--jobs", a->jobs, "Runs in parallel (default 2); a run left alone takes the cores of finished ones")
+      ->check(CLI::Range(1, 64));
+  auto* nc = s->add_flag("--no-cache", a->no_cache, "Run every case, neither reading nor writing the run cache");
+  s->add_option("--cache", a->cache, "Run cache directory: runs of this build already made by any study are read "
+                                     "back, not run again (default out/cache/runs)")->excludes(nc);
   s->add_flag("--list", a->list, "List the studies");
   return [a]() -> int {
     const auto& reg = studies::registry();
@@ -38,7 +42,8 @@ Action add_study_command(CLI::App& app) {
     }
     const std::string out = a->out.empty() ? "out/studies/" + a->name : a->out;
     std::filesystem::create_directories(out);
-    const studies::Verdict v = it->second(out, a->quick ? studies::Form::quick : a->full ? studies::Form::full : studies::Form::standard, a->jobs);
+    const studies::SweepOptions sweep{a->jobs, a->no_cache ? "" : a->cache};
+    const studies::Verdict v = it->second(out, a->quick ? studies::Form::quick : a->full ? studies::Form::full : studies::Form::standard, sweep);
     return studies::write_verdict(out, v);
   };
 }

@@ -212,6 +212,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   cfg.time_step = spec_.time_step;
   cfg.integrator = spec_.integrator == "symplectic" ? sph::Integrator::Symplectic : sph::Integrator::LeapFrog;
   cfg.max_density_deviation = spec_.max_density_deviation;
+  cfg.neighbour_skin_ratio = spec_.neighbour_skin;
   double ymin = 0;
   for (double y : walls.y) ymin = std::min(ymin, y);
   cfg.domain = {x_bed_start - 4 * h, ymin - 4 * h, x_bed_end + 4 * h,

@@ -106,6 +106,7 @@ struct FlumeSpec {
   sph::TimeStepControl time_step;
   std::string integrator = "leap_frog";  // or "symplectic"
   double max_density_deviation = 0.2;
+  double neighbour_skin = 0.1;     // Verlet-list skin, fraction of the kernel support (cost only)
   std::string preset = "thesis";
   OutputSpec output;
 };

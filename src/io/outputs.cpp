@@ -152,6 +152,7 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
   j["particle_steps"] = particle_steps;
   j["particle_steps_per_s"] = r.wall_time_s > 0 ? particle_steps / r.wall_time_s : 0.0;
   j["threads"] = threads;
+  j["neighbour_lists"] = {{"skin_over_support", cfg.neighbour_skin_ratio}, {"rebuilds", s.neighbour_rebuilds()}};
   j["max_density_deviation"] = s.max_density_deviation_seen();
   j["wall_penetrations"] = r.max_wall_penetrations;
   j["max_fluid_speed_mps"] = r.max_speed_mps;

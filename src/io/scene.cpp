@@ -529,6 +529,7 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
     s.mach_factor = ph.number("mach_factor", 10.0, 1.0, 1000.0);
     s.sound_speed_mps = ph.optional_number("sound_speed_mps", 0, inf, true);
     s.max_density_deviation = ph.number("max_density_deviation", 0.2, 0, 1, true);
+    s.neighbour_skin = ph.number("neighbour_skin", s.neighbour_skin, 0, 1);
     if (const toml::table* tt = ph.table("time_step")) {
       Reader r = sub(ph, "time_step", *tt);
       auto& ts = s.time_step;
@@ -562,7 +563,8 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   return s;
 }
 
-flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+namespace {
+std::string read_scene_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw SceneError(path, 0, "", "not a regular file");
@@ -571,7 +573,26 @@ flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::stri
   std::stringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw SceneError(path, 0, "", "cannot read the scene file");
-  return parse_scene(ss.str(), path, overrides);
+  return ss.str();
+}
+}  // namespace
+
+flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scene(read_scene_file(path), path, overrides);
+}
+
+std::string canonical_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(read_scene_file(path), path);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(path, static_cast<long>(e.source().begin.line), "", "TOML syntax: " + std::string(e.description()));
+  }
+  for (const auto& ov : overrides) apply_override(root, ov, path);
+  if (const toml::table* wm = root["wavemaker"].as_table(); wm && wm->contains("trajectory_csv")) return "";
+  std::ostringstream s;
+  s << toml::toml_formatter(root, toml::format_flags::none);
+  return s.str();
 }
 
 }  // namespace io

@@ -23,4 +23,10 @@ flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::stri
 flume::FlumeSpec parse_scene(const std::string& text, const std::string& path,
                              const std::vector<std::string>& overrides = {});
 
+// The scene as the solver will see it: the file with the overrides applied, printed back as
+// TOML with sorted keys and no comments, so two ways of writing the same scene give the same
+// text (the key of the studies' run cache). Empty when the scene reads another file (a
+// trajectory CSV), whose content the text would not capture. Throws SceneError as load_scene.
+std::string canonical_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
 }  // namespace io

@@ -5,7 +5,7 @@
 //  2. fluid_wall_pass: each fluid particle gathers the wall particles inside its support and
 //     adds their continuity, pressure-gradient and (with no slip) viscous terms, exactly the
 //     fluid-fluid pair terms with the wall's mass, density and pressure.
-// Both are gathers in the fixed order of the sorted cells: the sums do not depend on the
+// Both are gathers over Verlet-list rows in a fixed order: the sums do not depend on the
 // thread count.
 #pragma once
 #include <algorithm>
@@ -16,7 +16,7 @@
 #include "sph/effects.hpp"
 #include "sph/eos.hpp"
 #include "sph/interaction.hpp"
-#include "sph/neighbour_grid.hpp"
+#include "sph/neighbour_list.hpp"
 #include "sph/particles.hpp"
 
 namespace sph {
@@ -31,28 +31,33 @@ struct WallPressureInputs {
 };
 
 template <class Kernel>
-void wall_pressure_pass(const Kernel& W, const NeighbourGrid& fluid_grid, const TaitEOS& eos,
+void wall_pressure_pass(const Kernel& kernel, const NeighbourList& wall_fluid, const TaitEOS& eos,
                         const WallPressureInputs& in, WallParticles& w) {
-  const double support2 = W.support() * W.support();
+  const double support2 = kernel.support() * kernel.support();
   const std::size_t nw = w.size();
+  const double *__restrict X = in.x, *__restrict Y = in.y, *__restrict VX = in.vx, *__restrict VY = in.vy;
+  const double *__restrict P = in.p, *__restrict RHO = in.rho;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < nw; ++k) {
+    const Kernel W = kernel;  // a private copy: its constants stay in registers
     const double xk = w.x[k], yk = w.y[k];
     double sw = 0, spw = 0, srx = 0, sry = 0, svx = 0, svy = 0;
-    fluid_grid.for_each_candidate_range(xk, yk, [&](std::uint32_t b, std::uint32_t e) {
-      for (std::uint32_t f = b; f < e; ++f) {
-        const double rx = xk - in.x[f], ry = yk - in.y[f];  // r_wf
-        const double r2 = rx * rx + ry * ry;
-        if (r2 >= support2) continue;
-        const double Wk = W.W(std::sqrt(r2));
-        sw += Wk;
-        spw += in.p[f] * Wk;
-        srx += in.rho[f] * rx * Wk;
-        sry += in.rho[f] * ry * Wk;
-        svx += in.vx[f] * Wk;
-        svy += in.vy[f] * Wk;
-      }
-    });
+    const std::uint32_t* __restrict nb = wall_fluid.row(k);
+    const std::uint32_t m = wall_fluid.size(k), padded = wall_fluid.padded_size(k);
+#pragma omp simd reduction(+ : sw, spw, srx, sry, svx, svy)
+    for (std::uint32_t q = 0; q < padded; ++q) {
+      const std::uint32_t f = nb[q];
+      const double rx = xk - X[f], ry = yk - Y[f];  // r_wf
+      const double r2 = rx * rx + ry * ry;
+      const double W_any = W.W_inside(std::sqrt(r2));  // evaluated on every lane, then masked
+      const double Wk = (q < m && r2 < support2) ? W_any : 0.0;
+      sw += Wk;
+      spw += P[f] * Wk;
+      srx += RHO[f] * rx * Wk;
+      sry += RHO[f] * ry * Wk;
+      svx += VX[f] * Wk;
+      svy += VY[f] * Wk;
+    }
     const std::size_t b = w.body[k];
     const double ax = b < in.body_ax->size() ? (*in.body_ax)[b] : 0.0;
     const double ay = b < in.body_ay->size() ? (*in.body_ay)[b] : 0.0;
@@ -71,50 +76,58 @@ void wall_pressure_pass(const Kernel& W, const NeighbourGrid& fluid_grid, const 
   }
 }
 
-// Adds the wall terms to the fluid rates; returns the wall neighbours counted.
-template <class Kernel, ViscosityModel Visc>
-std::uint64_t fluid_wall_pass(const Kernel& W, const NeighbourGrid& wall_grid, const WallParticles& w,
-                              std::size_t n, const RateInputs& in, bool no_slip, const RateOutputs& out) {
-  const double support2 = W.support() * W.support();
-  const double mw = w.mass, h = in.h, eta2 = in.eta2;
+// Adds the wall terms to the fluid rates; returns the wall neighbours counted. With free slip
+// the viscous terms see no wall; with no slip they see the velocity of eq. 23.
+template <class Kernel, ViscosityModel Visc, bool NoSlip>
+std::uint64_t fluid_wall_pass(const Kernel& kernel, const NeighbourList& fluid_wall, const WallParticles& w,
+                              std::size_t n, const RateInputs& in, const RateOutputs& out) {
+  const double support2 = kernel.support() * kernel.support();
+  const double mw = w.mass, h = in.h, eta2 = in.eta2, alpha = in.av.alpha, beta = in.av.beta;
+  const double four_nu = 4.0 * in.nu;
+  const double *__restrict WX = w.x.data(), *__restrict WY = w.y.data(), *__restrict WVX = w.vx.data(),
+                           *__restrict WVY = w.vy.data(), *__restrict WPR = w.p_over_rho2.data(),
+                           *__restrict WC = w.c.data(), *__restrict WRHO = w.rho.data();
+  const double *__restrict WVXV = NoSlip ? w.vx_visc.data() : WVX, *__restrict WVYV = NoSlip ? w.vy_visc.data() : WVY;
   std::uint64_t pairs = 0;
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
   for (std::size_t i = 0; i < n; ++i) {
+    const Kernel W = kernel;  // a private copy: its constants stay in registers
     const double xi = in.x[i], yi = in.y[i], vxi = in.vx[i], vyi = in.vy[i];
     const double pi_term = in.p_over_rho2[i], rhoi = in.rho[i], ci = in.c[i];
     double ax = 0, ay = 0, drho = 0, mu_max = 0;
     std::uint64_t local = 0;
-    wall_grid.for_each_candidate_range(xi, yi, [&](std::uint32_t b, std::uint32_t e) {
-      for (std::uint32_t k = b; k < e; ++k) {
-        const double rx = xi - w.x[k], ry = yi - w.y[k];
-        const double r2 = rx * rx + ry * ry;
-        if (r2 >= support2 || r2 <= 0.0) continue;
-        ++local;
-        const double F = W.grad_over_r_inside(std::sqrt(r2));
-        // Continuity with the wall's prescribed velocity.
-        drho += ((vxi - w.vx[k]) * rx + (vyi - w.vy[k]) * ry) * F;
-        double coeff = pi_term + w.p_over_rho2[k];
-        if (no_slip) {
-          const double vx = vxi - w.vx_visc[k], vy = vyi - w.vy_visc[k];
-          const double vr = vx * rx + vy * ry;
-          if constexpr (Visc == ViscosityModel::Artificial) {
-            const double mu = h * vr / (r2 + eta2);
-            if (vr < 0.0) {
-              coeff += ArtificialViscosity::pi_ij(in.av.alpha, in.av.beta, mu, 0.5 * (ci + w.c[k]),
-                                                  0.5 * (rhoi + w.rho[k]));
-              mu_max = std::max(mu_max, -mu);
-            }
-          }
-          if constexpr (Visc == ViscosityModel::Laminar) {
-            const double lam = 4.0 * in.nu * F * r2 / ((rhoi + w.rho[k]) * (r2 + eta2));
-            ax += lam * vx;
-            ay += lam * vy;
-          }
+    const std::uint32_t* __restrict nb = fluid_wall.row(i);
+    const std::uint32_t m = fluid_wall.size(i), padded = fluid_wall.padded_size(i);
+#pragma omp simd reduction(+ : ax, ay, drho, local) reduction(max : mu_max)
+    for (std::uint32_t q = 0; q < padded; ++q) {
+      const std::uint32_t k = nb[q];
+      const double rx = xi - WX[k], ry = yi - WY[k];
+      const double r2 = rx * rx + ry * ry;
+      const bool inside = q < m && r2 < support2 && r2 > 0.0;
+      local += inside ? 1u : 0u;
+      const double F_any = W.grad_over_r_inside(std::sqrt(r2));  // evaluated on every lane, then masked
+      const double F = inside ? F_any : 0.0;
+      // Continuity with the wall's prescribed velocity.
+      drho += ((vxi - WVX[k]) * rx + (vyi - WVY[k]) * ry) * F;
+      double coeff = pi_term + WPR[k];
+      if constexpr (NoSlip) {
+        const double vx = vxi - WVXV[k], vy = vyi - WVYV[k];
+        const double vr = vx * rx + vy * ry;
+        if constexpr (Visc == ViscosityModel::Artificial) {
+          const double mu = h * vr / (r2 + eta2);
+          const double pij = ArtificialViscosity::pi_ij(alpha, beta, mu, 0.5 * (ci + WC[k]), 0.5 * (rhoi + WRHO[k]));
+          coeff += vr < 0.0 ? pij : 0.0;
+          mu_max = std::max(mu_max, (inside && vr < 0.0) ? -mu : 0.0);
         }
-        ax -= coeff * F * rx;
-        ay -= coeff * F * ry;
+        if constexpr (Visc == ViscosityModel::Laminar) {
+          const double lam = four_nu * F * r2 / ((rhoi + WRHO[k]) * (r2 + eta2));
+          ax += lam * vx;
+          ay += lam * vy;
+        }
       }
-    });
+      ax -= coeff * F * rx;
+      ay -= coeff * F * ry;
+    }
     out.ax[i] += mw * ax;
     out.ay[i] += mw * ay;
     out.drho[i] += mw * drho;

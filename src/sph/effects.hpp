@@ -19,7 +19,11 @@ struct ArtificialViscosity {
   static constexpr std::string_view name = "artificial_viscosity";
   // Returns Pi_ij [m^5/(kg s^2)]; mu is mu_ij [m/s] for the time-step control.
   static double pi_ij(double alpha, double beta, double mu, double c_ij, double rho_ij) {
-    return (-alpha * c_ij * mu + beta * mu * mu) / rho_ij;
+    return pi_ij_times_rho(alpha, beta, mu, c_ij) / rho_ij;
+  }
+  // rho_ij Pi_ij, for loops that multiply by a reciprocal they share with other terms.
+  static double pi_ij_times_rho(double alpha, double beta, double mu, double c_ij) {
+    return -alpha * c_ij * mu + beta * mu * mu;
   }
 };
 

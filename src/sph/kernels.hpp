@@ -1,5 +1,6 @@
 // Smoothing kernels in 2-D. Each kernel gives W(r), and grad_over_r(r) = (dW/dr)/r so that
 // grad_i W_ij = grad_over_r(r_ij) * (x_i - x_j). Both are evaluated for r < support().
+// The *_inside forms drop the branches for 0 < r < support, so the pair loops vectorise.
 #pragma once
 #include <cmath>
 #include <numbers>
@@ -37,6 +38,10 @@ struct CubicSpline {
     const double outer = -0.75 * grad_factor * t * t / q;
     return q < 1.0 ? inner : outer;
   }
+  double W_inside(double r) const {
+    const double q = r * inv_h, t = 2.0 - q;
+    return q < 1.0 ? sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q) : 0.25 * sigma * t * t * t;
+  }
 };
 
 // Gaussian kernel W = exp(-q^2) / (pi h^2), truncated at q = 3 and renormalised over the
@@ -54,6 +59,7 @@ struct Gaussian {
     return r < support() ? -2.0 * sigma * inv_h2 * std::exp(-r * r * inv_h2) : 0.0;
   }
   double grad_over_r_inside(double r) const { return -2.0 * sigma * inv_h2 * std::exp(-r * r * inv_h2); }
+  double W_inside(double r) const { return sigma * std::exp(-r * r * inv_h2); }
 };
 
 // Wendland C2 kernel in 2-D (Wendland 1995; Dehnen & Aly 2012): W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1)
@@ -76,6 +82,10 @@ struct WendlandC2 {
   double grad_over_r_inside(double r) const {
     const double t = 1.0 - 0.5 * r * inv_h;
     return grad_factor * t * t * t;
+  }
+  double W_inside(double r) const {
+    const double q = r * inv_h, t = 1.0 - 0.5 * q, t2 = t * t;
+    return sigma * t2 * t2 * (2.0 * q + 1.0);
   }
 };
 

@@ -81,7 +81,10 @@ Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
   for (const auto& m : motions_) walls_move_ = walls_move_ || static_cast<bool>(m);
   const Box& d = c.domain;
   const double support = kernel_support_ratio(c.kernel) * c.smoothing_length_m;
-  fluid_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, support);
+  if (!(c.neighbour_skin_ratio >= 0 && c.neighbour_skin_ratio <= 1))
+    throw std::invalid_argument("Solver: neighbour_skin_ratio must be in [0, 1]");
+  skin_ = c.neighbour_skin_ratio * support;
+  fluid_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, support + skin_);
   if (c.dummy_walls) {
     if (!(walls_.mass > 0)) throw std::invalid_argument("Solver: dummy-particle walls need the wall particles' mass");
     for (auto* v : {&walls_.p, &walls_.rho, &walls_.p_over_rho2, &walls_.c}) v->assign(walls_.size(), 0.0);
@@ -91,25 +94,55 @@ Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
     }
   }
   if (uses_wall_grid()) {
-    // Cells as large as the widest wall interaction: the LJ cut-off or the kernel support.
-    const double cell = std::max(c.lennard_jones_wall ? c.lennard_jones_wall->r0 : 0.0,
-                                 c.dummy_walls ? support : 0.0);
-    wall_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, cell);
+    // Cells as large as the widest wall interaction (the LJ cut-off or the kernel support) and the skin.
+    wall_range_ = std::max(c.lennard_jones_wall ? c.lennard_jones_wall->r0 : 0.0, c.dummy_walls ? support : 0.0);
+    wall_grid_ = NeighbourGrid(d.xmin, d.ymin, d.xmax, d.ymax, wall_range_ + skin_);
     move_walls(0.0);
-    wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
-    walls_.permute(perm_, scratch_wall_, scratch_body_);
   }
   if (c.energy && fluid_.e.size() != fluid_.size()) fluid_.e.assign(fluid_.size(), 0.0);
   if (c.energy) fluid_.de.assign(fluid_.size(), 0.0);
-  sort_fluid();
+  update_neighbours(true);
   compute_rates(fluid_.vx, fluid_.vy, fluid_.rho);
   for (std::size_t i = 0; i < fluid_.size(); ++i)
     max_dev_seen_ = std::max(max_dev_seen_, std::abs(fluid_.rho[i] / c.eos.rho0 - 1.0));
 }
 
-void Solver::sort_fluid() {
-  fluid_grid_.sort(fluid_.x.data(), fluid_.y.data(), fluid_.size(), perm_);
-  fluid_.permute(perm_, scratch_, scratch_id_);
+void Solver::update_neighbours(bool force) {
+  auto& f = fluid_;
+  const std::size_t n = f.size(), nw = walls_.size();
+  const bool wall_lists = uses_wall_grid();
+  if (!force) {
+    // A fluid pair closes by at most 2 d_f, a fluid-wall pair by d_f + d_w.
+    double d2f = 0, d2w = 0;
+#pragma omp parallel for schedule(static) reduction(max : d2f)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = f.x[i] - x_ref_[i], dy = f.y[i] - y_ref_[i];
+      d2f = std::max(d2f, dx * dx + dy * dy);
+    }
+    if (wall_lists && walls_move_)
+      for (std::size_t k = 0; k < nw; ++k) {
+        const double dx = walls_.x[k] - wx_ref_[k], dy = walls_.y[k] - wy_ref_[k];
+        d2w = std::max(d2w, dx * dx + dy * dy);
+      }
+    const double df = std::sqrt(d2f), dw = std::sqrt(d2w);
+    if (2.0 * df < skin_ && (!wall_lists || df + dw < skin_)) return;
+  }
+  ++rebuilds_;
+  fluid_grid_.sort(f.x.data(), f.y.data(), n, perm_);
+  f.permute(perm_, scratch_, scratch_id_);
+  const double support = kernel_support_ratio(config_.kernel) * config_.smoothing_length_m;
+  fluid_fluid_.build(fluid_grid_, f.x.data(), f.y.data(), n, f.x.data(), f.y.data(), support + skin_, true);
+  x_ref_ = f.x;
+  y_ref_ = f.y;
+  if (wall_lists) {
+    wall_grid_.sort(walls_.x.data(), walls_.y.data(), nw, perm_);
+    walls_.permute(perm_, scratch_wall_, scratch_body_);
+    fluid_wall_.build(wall_grid_, f.x.data(), f.y.data(), n, walls_.x.data(), walls_.y.data(), wall_range_ + skin_, false);
+    if (config_.dummy_walls)
+      wall_fluid_.build(fluid_grid_, walls_.x.data(), walls_.y.data(), nw, f.x.data(), f.y.data(), support + skin_, false);
+    wx_ref_ = walls_.x;
+    wy_ref_ = walls_.y;
+  }
 }
 
 void Solver::move_walls(double t) {
@@ -147,13 +180,13 @@ static void with_kernel(KernelType k, double h, Fn&& fn) {
 
 // The scene's choices resolved once per call into one compiled combination of the pair loop.
 template <class Kernel, ViscosityModel V>
-static std::uint64_t run_fluid_pass(const Kernel& W, bool diffusion, const NeighbourGrid& g, std::size_t n,
+static std::uint64_t run_fluid_pass(const Kernel& W, bool diffusion, const NeighbourList& g, std::size_t n,
                                     const RateInputs& in, const RateOutputs& out) {
   return diffusion ? fluid_pair_pass<Kernel, V, true>(W, g, n, in, out)
                    : fluid_pair_pass<Kernel, V, false>(W, g, n, in, out);
 }
 template <class Kernel>
-static std::uint64_t run_fluid_pass(const Kernel& W, ViscosityModel v, bool diffusion, const NeighbourGrid& g,
+static std::uint64_t run_fluid_pass(const Kernel& W, ViscosityModel v, bool diffusion, const NeighbourList& g,
                                     std::size_t n, const RateInputs& in, const RateOutputs& out) {
   switch (v) {
     case ViscosityModel::Artificial: return run_fluid_pass<Kernel, ViscosityModel::Artificial>(W, diffusion, g, n, in, out);
@@ -216,24 +249,28 @@ void Solver::compute_rates(const std::vector<double>& vx, const std::vector<doub
   }
   const double g = config_.gravity ? config_.gravity->g : 0.0;
   auto passes = [&](const auto& W) {
-    pairs_ = run_fluid_pass(W, visc, diffusion, fluid_grid_, n, in, out);
-    if (config_.energy) energy_pass(W, fluid_grid_, n, in, av, f.de.data());
+    pairs_ = run_fluid_pass(W, visc, diffusion, fluid_fluid_, n, in, out);
+    if (config_.energy) energy_pass(W, fluid_fluid_, n, in, av, f.de.data());
     if (config_.dummy_walls && walls_.size() > 0) {
       const bool no_slip = config_.dummy_walls->no_slip;
       WallPressureInputs wp{f.x.data(), f.y.data(), vx.data(), vy.data(), rho.data(), f.p.data(), n,
                             &body_ax_, &body_ay_, g, no_slip};
-      wall_pressure_pass(W, fluid_grid_, eos, wp, walls_);
+      wall_pressure_pass(W, wall_fluid_, eos, wp, walls_);
       using KW = std::decay_t<decltype(W)>;
-      switch (visc) {
-        case ViscosityModel::Artificial: fluid_wall_pass<KW, ViscosityModel::Artificial>(W, wall_grid_, walls_, n, in, no_slip, out); break;
-        case ViscosityModel::Laminar: fluid_wall_pass<KW, ViscosityModel::Laminar>(W, wall_grid_, walls_, n, in, no_slip, out); break;
-        default: fluid_wall_pass<KW, ViscosityModel::None>(W, wall_grid_, walls_, n, in, no_slip, out); break;
-      }
+      auto wall_pass = [&]<bool NoSlip>() {
+        switch (visc) {
+          case ViscosityModel::Artificial: fluid_wall_pass<KW, ViscosityModel::Artificial, NoSlip>(W, fluid_wall_, walls_, n, in, out); break;
+          case ViscosityModel::Laminar: fluid_wall_pass<KW, ViscosityModel::Laminar, NoSlip>(W, fluid_wall_, walls_, n, in, out); break;
+          default: fluid_wall_pass<KW, ViscosityModel::None, NoSlip>(W, fluid_wall_, walls_, n, in, out); break;
+        }
+      };
+      if (no_slip) wall_pass.template operator()<true>();
+      else wall_pass.template operator()<false>();
     }
   };
   with_kernel(config_.kernel, h, passes);
   if (config_.lennard_jones_wall && walls_.size() > 0)
-    lennard_jones_pass(*config_.lennard_jones_wall, wall_grid_, walls_, n, f.x.data(),
+    lennard_jones_pass(*config_.lennard_jones_wall, fluid_wall_, walls_, n, f.x.data(),
                        f.y.data(), f.ax.data(), f.ay.data());
   double a2max = 0, v2max = 0, cmax = 0;
 #pragma omp parallel for schedule(static) reduction(max : a2max, v2max, cmax)
@@ -266,12 +303,7 @@ TimeStepInfo Solver::time_step_bound() const {
 }
 
 void Solver::move_walls_to(double t) {
-  if (!walls_move_) return;
-  move_walls(t);
-  if (uses_wall_grid()) {
-    wall_grid_.sort(walls_.x.data(), walls_.y.data(), walls_.size(), perm_);
-    walls_.permute(perm_, scratch_wall_, scratch_body_);
-  }
+  if (walls_move_) move_walls(t);
 }
 
 // Rates at the current positions, with velocity and density predicted `ahead` seconds on from
@@ -307,8 +339,8 @@ void Solver::advance_leap_frog(double dt) {
   }
   if (config_.energy)
     for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
-  sort_fluid();
   move_walls_to(time_ + dt);
+  update_neighbours();
   evaluate_rates_ahead(half);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -334,8 +366,8 @@ void Solver::advance_symplectic(double dt) {
     f.x[i] += half * f.vx[i];
     f.y[i] += half * f.vy[i];
   }
-  sort_fluid();
   move_walls_to(time_ + half);
+  update_neighbours();
   evaluate_rates_ahead(half);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -413,7 +445,7 @@ const Health& Solver::settle(double duration_s, double timescale_s) {
 }
 
 // Particle shifting (effects.hpp): the shift of every particle from the same positions, then
-// all moved at once; the cell order stays valid (a shift is a fraction of a spacing).
+// all moved at once; the next step's list check counts the shift in the displacement.
 void Solver::shift_particles(double dt) {
   auto& f = fluid_;
   const std::size_t n = f.size();
@@ -422,6 +454,7 @@ void Solver::shift_particles(double dt) {
   shift_x_.resize(n);
   shift_y_.resize(n);
   const bool walls = config_.dummy_walls.has_value() && walls_.size() > 0;
+  update_neighbours();  // the step has moved the particles since the rates were evaluated
   auto pass = [&](const auto& W) {
     const double support2 = W.support() * W.support();
 #pragma omp parallel for schedule(static)
@@ -436,13 +469,18 @@ void Solver::shift_particles(double dt) {
         gy += V * F * ry;
         div -= V * F * r2;  // sum V_j r_ji . grad_i W_ij
       };
-      fluid_grid_.for_each_candidate_range(xi, yi, [&](std::uint32_t b, std::uint32_t e) {
-        for (std::uint32_t j = b; j < e; ++j) add(xi - f.x[j], yi - f.y[j], f.mass / f.rho[j]);
-      });
-      if (walls)
-        wall_grid_.for_each_candidate_range(xi, yi, [&](std::uint32_t b, std::uint32_t e) {
-          for (std::uint32_t k = b; k < e; ++k) add(xi - walls_.x[k], yi - walls_.y[k], walls_.mass / walls_.rho[k]);
-        });
+      const std::uint32_t* nb = fluid_fluid_.row(i);
+      for (std::uint32_t q = 0; q < fluid_fluid_.size(i); ++q) {
+        const std::uint32_t j = nb[q];
+        add(xi - f.x[j], yi - f.y[j], f.mass / f.rho[j]);
+      }
+      if (walls) {
+        const std::uint32_t* nw = fluid_wall_.row(i);
+        for (std::uint32_t q = 0; q < fluid_wall_.size(i); ++q) {
+          const std::uint32_t k = nw[q];
+          add(xi - walls_.x[k], yi - walls_.y[k], walls_.mass / walls_.rho[k]);
+        }
+      }
       const double speed = std::sqrt(f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
       const double D = div < sh.surface_threshold ? 0.0 : sh.A * h * speed * dt;
       shift_x_[i] = -D * gx;
@@ -518,6 +556,8 @@ std::size_t Solver::bytes_allocated() const {
                         &scratch_})
     b += v->capacity() * sizeof(double);
   b += (f.id.capacity() + scratch_id_.capacity() + perm_.capacity()) * 4;
+  b += fluid_fluid_.bytes() + fluid_wall_.bytes() + wall_fluid_.bytes();
+  for (const auto* v : {&x_ref_, &y_ref_, &wx_ref_, &wy_ref_}) b += v->capacity() * sizeof(double);
   const auto& w = walls_;
   for (const auto* v : {&w.x0, &w.y0, &w.x, &w.y, &w.vx, &w.vy}) b += v->capacity() * sizeof(double);
   b += w.body.capacity() * 2;

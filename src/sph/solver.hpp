@@ -11,6 +11,7 @@
 #include "sph/effects.hpp"
 #include "sph/eos.hpp"
 #include "sph/neighbour_grid.hpp"
+#include "sph/neighbour_list.hpp"
 #include "sph/particles.hpp"
 
 namespace sph {
@@ -49,6 +50,9 @@ struct PhysicsConfig {
   bool energy = false;              // integrate the energy equation
   Integrator integrator = Integrator::LeapFrog;
   TimeStepControl time_step;
+  // Verlet-list skin as a fraction of the kernel support: the lists are rebuilt when some pair
+  // may have moved this far closer since the last build (neighbour_list.hpp).
+  double neighbour_skin_ratio = 0.1;
   double max_density_deviation = 0.2;  // |rho/rho0 - 1| beyond this stops the run
   Box domain{};                     // a fluid particle outside it has left the tank
 
@@ -102,12 +106,16 @@ class Solver {
   double max_density_deviation_seen() const { return max_dev_seen_; }
   // Fluid-fluid pairs inside the kernel support in the last force evaluation.
   std::uint64_t last_pair_count() const { return pairs_; }
+  // Times the particles were re-sorted and the neighbour lists rebuilt (the first build included).
+  long neighbour_rebuilds() const { return rebuilds_; }
   std::size_t bytes_allocated() const;
 
  private:
-  void sort_fluid();
+  // Re-sorts the particles by cell and rebuilds the neighbour lists when the displacement
+  // since the last build could bring a pair from beyond the list radius into the support.
+  void update_neighbours(bool force = false);
   void move_walls(double t);
-  void move_walls_to(double t);  // moves the walls and re-sorts their grid, if any move
+  void move_walls_to(double t);  // moves the walls, if any move
   void evaluate_rates_ahead(double ahead);
   void advance_leap_frog(double dt);
   void advance_symplectic(double dt);
@@ -126,6 +134,10 @@ class Solver {
   std::vector<BodyMotion> motions_;
   bool walls_move_ = false;
   NeighbourGrid fluid_grid_, wall_grid_;
+  NeighbourList fluid_fluid_, fluid_wall_, wall_fluid_;  // Verlet lists: fluid->fluid, fluid->wall, wall->fluid
+  double skin_ = 0, wall_range_ = 0;  // list skin and the wall interaction range [m]
+  std::vector<double> x_ref_, y_ref_, wx_ref_, wy_ref_;  // positions at the last list build
+  long rebuilds_ = 0;
   // Scratch (not state): predicted velocity and density, per-particle max |mu_ij|.
   std::vector<double> vx_pred_, vy_pred_, rho_pred_, mu_max_, rho_h_, shift_x_, shift_y_;
   // The hydrostatic density profile of the Fourtakas diffusion, tabulated once over the domain's

@@ -39,7 +39,7 @@ std::string describe(const RunRecord& r) {
 
 }  // namespace
 
-Verdict run_accuracy_cost(const std::string& dir, Form form, int /*jobs*/) {
+Verdict run_accuracy_cost(const std::string& dir, Form form, const SweepOptions& /*sweep*/) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::filesystem::path studies_dir = std::filesystem::path(dir).parent_path();
   std::vector<RunRecord> runs;

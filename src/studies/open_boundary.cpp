@@ -121,7 +121,7 @@ std::string short_label(std::string s) {
 }
 
 Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>& absorbers,
-                          const std::vector<PresetForm>& forms, const std::string& dir, int jobs, const std::string& what,
+                          const std::vector<PresetForm>& forms, const std::string& dir, const SweepOptions& sweep, const std::string& what,
                           const std::string& thesis_best) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string base = "studies/open-boundary/base.toml";
@@ -133,7 +133,7 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
       for (const auto& s : absorber_sets(a, L)) c.overrides.push_back(s);
       cases.push_back(c);
     }
-  const auto res = run_sweep(base, cases, jobs);
+  const auto res = run_sweep(base, cases, sweep);
   std::vector<AbsorberOutcome> out;
   for (const auto& r : res) out.push_back(analyse_absorber(r));
 
@@ -318,30 +318,30 @@ static std::vector<PresetForm> presets_of(Form form) {
 
 // The type study runs both presets at 10 per depth in every form; the full form adds the modern
 // preset at 20 per depth (dx = 0.04 m), where the gaps between plates hold five particles.
-Verdict run_open_boundary_type(const std::string& dir, Form form, int jobs) {
+Verdict run_open_boundary_type(const std::string& dir, Form form, const SweepOptions& sweep) {
   const std::vector<Absorber> a{{"none (plain wall)", "none"}, {"vertical plates", "vertical_plates"},
                                 {"horizontal plates", "horizontal_plates"}, {"lattice", "lattice"}, {"sponge", "sponge"}};
   draw_types(dir, a);
   std::vector<PresetForm> forms{thesis_form, modern_form};
   if (form == Form::full) forms.push_back(modern_fine_form);
-  return run_open_boundary("open-boundary-type", a, forms, dir, jobs, "type", "vertical plates");
+  return run_open_boundary("open-boundary-type", a, forms, dir, sweep, "type", "vertical plates");
 }
 
-Verdict run_open_boundary_spacing(const std::string& dir, Form form, int jobs) {
+Verdict run_open_boundary_spacing(const std::string& dir, Form form, const SweepOptions& sweep) {
   return run_open_boundary("open-boundary-spacing",
                            {{"spacing 2 dx", "vertical_plates", 2}, {"spacing 3 dx", "vertical_plates", 3},
                             {"spacing 4 dx", "vertical_plates", 4}},
-                           presets_of(form), dir, jobs, "spacing of the vertical plates", "spacing 3 dx");
+                           presets_of(form), dir, sweep, "spacing of the vertical plates", "spacing 3 dx");
 }
 
-Verdict run_open_boundary_length(const std::string& dir, Form form, int jobs) {
+Verdict run_open_boundary_length(const std::string& dir, Form form, const SweepOptions& sweep) {
   std::vector<Absorber> a;
   for (double l : {0.5, 0.75, 1.0, 1.5, 2.0}) {
     std::ostringstream s;
     s << "length " << l << " L";
     a.push_back({s.str(), "vertical_plates", 3, l});
   }
-  return run_open_boundary("open-boundary-length", a, presets_of(form), dir, jobs, "length of the vertical-plate zone",
+  return run_open_boundary("open-boundary-length", a, presets_of(form), dir, sweep, "length of the vertical-plate zone",
                            "length 1 L");
 }
 

@@ -3,16 +3,16 @@
 
 namespace studies {
 
-Verdict run_wave_decay(const std::string& out_dir, Form form, int jobs);
-Verdict run_open_boundary_type(const std::string& out_dir, Form form, int jobs);
-Verdict run_open_boundary_spacing(const std::string& out_dir, Form form, int jobs);
-Verdict run_open_boundary_length(const std::string& out_dir, Form form, int jobs);
-Verdict run_validation(const std::string& out_dir, Form form, int jobs);
-Verdict run_profiles(const std::string& out_dir, Form form, int jobs);
-Verdict run_snapshots(const std::string& out_dir, Form form, int jobs);
-Verdict run_smoothing_length(const std::string& out_dir, Form form, int jobs);
-Verdict run_particle_count(const std::string& out_dir, Form form, int jobs);
-Verdict run_accuracy_cost(const std::string& out_dir, Form form, int jobs);
+Verdict run_wave_decay(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_open_boundary_type(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_open_boundary_spacing(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_open_boundary_length(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_validation(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_profiles(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_snapshots(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_smoothing_length(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_particle_count(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_accuracy_cost(const std::string& out_dir, Form form, const SweepOptions& sweep);
 
 const std::map<std::string, StudyFn>& registry() {
   static const std::map<std::string, StudyFn> r{

@@ -16,6 +16,7 @@
 
 #include "io/outputs.hpp"
 #include "io/plots.hpp"
+#include "io/scene.hpp"
 #include "studies/study.hpp"
 #include "studies/wave_validation.hpp"
 
@@ -27,7 +28,10 @@ struct Variant { std::string label, preset; int rows; double h_over_dx; };  // h
 
 Case case_of(const Variant& v) {
   Case c{v.label, {"scene.preset=\"" + v.preset + "\"", "resolution.particles_per_depth=" + std::to_string(v.rows)}};
-  if (v.h_over_dx > 0) {
+  // The preset's own ratio is left to the preset, so the run is the same scene as the other
+  // studies' runs at that resolution (and the run cache serves it).
+  const double preset_ratio = io::load_scene(thesis_case_scene(2), c.overrides).smoothing_ratio;
+  if (v.h_over_dx > 0 && v.h_over_dx != preset_ratio) {
     std::ostringstream s;
     s << "resolution.smoothing_ratio=" << v.h_over_dx;
     c.overrides.push_back(s.str());
@@ -41,18 +45,11 @@ struct SweepOutcome {
   std::vector<RunRecord> records;
 };
 
-SweepOutcome run_variants(const std::string& study, const std::vector<Variant>& vs, int jobs) {
-  // Finest and widest first, so the two parallel runs end together.
-  std::vector<std::size_t> order(vs.size());
-  for (std::size_t k = 0; k < vs.size(); ++k) order[k] = k;
-  auto cost = [&](const Variant& v) { return v.rows * v.rows * v.rows * (v.preset == "modern" ? 3.0 : 1.0) * std::max(1.2, v.h_over_dx); };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(vs[a]) > cost(vs[b]); });
+SweepOutcome run_variants(const std::string& study, const std::vector<Variant>& vs, const SweepOptions& sweep) {
   std::vector<Case> cases;
-  for (std::size_t k : order) cases.push_back(case_of(vs[k]));
-  auto sorted = run_sweep(thesis_case_scene(2), cases, jobs);
+  for (const Variant& v : vs) cases.push_back(case_of(v));
   SweepOutcome o;
-  o.res.resize(vs.size());
-  for (std::size_t k = 0; k < order.size(); ++k) o.res[order[k]] = std::move(sorted[k]);
+  o.res = run_sweep(thesis_case_scene(2), cases, sweep);  // longest first, cores shared (run_sweep)
   for (const auto& r : o.res) {
     o.cmp.push_back(compare_with_theory(r));
     o.records.push_back(record_of(study, r, o.cmp.back()));
@@ -185,7 +182,7 @@ std::size_t best_run(const SweepOutcome& o, const std::function<bool(std::size_t
 
 }  // namespace
 
-Verdict run_smoothing_length(const std::string& dir, Form form, int jobs) {
+Verdict run_smoothing_length(const std::string& dir, Form form, const SweepOptions& sweep) {
   const auto t0 = std::chrono::steady_clock::now();
   const int rows = form == Form::quick ? 5 : 10;
   std::vector<Variant> vs;
@@ -194,7 +191,7 @@ Verdict run_smoothing_length(const std::string& dir, Form form, int jobs) {
     l << "h = " << h << " dx";
     vs.push_back({l.str(), "thesis", rows, h});
   }
-  const auto o = run_variants("smoothing-length", vs, jobs);
+  const auto o = run_variants("smoothing-length", vs, sweep);
   Verdict v = finish("smoothing-length", form, dir, o, t0);
   std::vector<double> xs;
   for (const auto& x : vs) xs.push_back(x.h_over_dx);
@@ -232,7 +229,7 @@ Verdict run_smoothing_length(const std::string& dir, Form form, int jobs) {
   return v;
 }
 
-Verdict run_particle_count(const std::string& dir, Form form, int jobs) {
+Verdict run_particle_count(const std::string& dir, Form form, const SweepOptions& sweep) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Variant> vs;
   auto add = [&](const std::string& preset, int rows) {
@@ -249,7 +246,7 @@ Verdict run_particle_count(const std::string& dir, Form form, int jobs) {
       add("modern", 20);
     }
   }
-  const auto o = run_variants("particle-count", vs, jobs);
+  const auto o = run_variants("particle-count", vs, sweep);
   Verdict v = finish("particle-count", form, dir, o, t0);
   std::vector<double> xs;
   std::vector<std::string> series;

@@ -45,6 +45,7 @@ struct Case {
   std::string label;
   std::vector<std::string> overrides;
   double frame_interval_s = 0;  // > 0: the sweep's frame hook sees the flume at these times
+  std::string scene;            // this case's base scene; empty: the sweep's
 };
 
 struct CaseResult {
@@ -57,17 +58,31 @@ struct CaseResult {
   double particle_steps = 0;
 };
 
-// Runs every case of the sweep on `jobs` concurrent runs (each single-threaded when jobs > 1),
-// printing one line per finished run. A run that goes unstable is returned with its health.
-// `on_frame(case_index, flume, frame_index)` is called at every frame of a case with a frame
-// interval; it runs on the case's worker thread, so it must only touch that case's data.
+struct SweepOptions {
+  int jobs = 2;           // concurrent runs; the cores of finished runs go to those still running
+  std::string run_cache;  // directory of cached runs (out/cache/runs); empty: no cache
+};
+
+// Runs every case of the sweep, longest first, `jobs` at a time, printing one line per finished
+// run. A run that goes unstable is returned with its health. `on_frame(case_index, flume,
+// frame_index)` is called at every frame of a case with a frame interval; it runs on the case's
+// worker thread, so it must only touch that case's data.
+//
+// The run cache: a run without frames is stored in run_cache under a hash of this executable
+// and of the canonical scene (io::canonical_scene), and a later sweep asking for the same scene
+// from the same build reads it back instead of running it (bit for bit the same records; its
+// wall time is that of the original run). A case repeated within a sweep runs once.
 using FrameHook = std::function<void(std::size_t, const flume::Flume&, int)>;
-std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases, int jobs,
-                                  const FrameHook& on_frame = {});
+std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases,
+                                  const SweepOptions& options, const FrameHook& on_frame = {});
+inline std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases, int jobs,
+                                         const FrameHook& on_frame = {}) {
+  return run_sweep(base_scene, cases, SweepOptions{jobs, ""}, on_frame);
+}
 
 
-// A study is a function of (output directory, form, parallel runs) -> verdict; it writes its own files.
-using StudyFn = std::function<Verdict(const std::string& out_dir, Form form, int jobs)>;
+// A study is a function of (output directory, form, how to run its sweeps) -> verdict; it writes its own files.
+using StudyFn = std::function<Verdict(const std::string& out_dir, Form form, const SweepOptions& sweep)>;
 const std::map<std::string, StudyFn>& registry();
 
 // Writes verdict.json (atomically) and returns the process exit code: 0 when every metric

@@ -32,7 +32,7 @@ constexpr double height_tol = 0.10, phase_tol = 0.2, nrms_tol = 0.25, stokes_urs
 
 }  // namespace
 
-Verdict run_validation(const std::string& dir, Form form, int jobs) {
+Verdict run_validation(const std::string& dir, Form form, const SweepOptions& sweep) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Run> runs;
   if (form == Form::quick) {
@@ -41,18 +41,12 @@ Verdict run_validation(const std::string& dir, Form form, int jobs) {
     runs = {{1, "thesis", 10, false}, {1, "modern", 20, true}, {2, "thesis", 10, false}, {2, "modern", 15, true}};
     if (form == Form::full) runs.push_back({2, "modern", 20, true});
   }
-  // Two sweeps (one base scene each), finest first so the parallel runs end together.
-  std::vector<CaseResult> res;
-  for (int c : {1, 2}) {
-    std::vector<Case> cases;
-    for (const Run& r : runs)
-      if (r.thesis_case == c)
-        cases.push_back({label_of(r), {"scene.preset=\"" + r.preset + "\"", "resolution.particles_per_depth=" + std::to_string(r.rows)}});
-    std::reverse(cases.begin(), cases.end());
-    auto part = run_sweep(thesis_case_scene(c), cases, jobs);
-    std::reverse(part.begin(), part.end());
-    for (auto& p : part) res.push_back(std::move(p));
-  }
+  // One sweep over both cases (each with its own base scene), so the two cores stay busy.
+  std::vector<Case> cases;
+  for (const Run& r : runs)
+    cases.push_back({label_of(r), {"scene.preset=\"" + r.preset + "\"", "resolution.particles_per_depth=" + std::to_string(r.rows)},
+                     0.0, thesis_case_scene(r.thesis_case)});
+  const auto res = run_sweep(thesis_case_scene(1), cases, sweep);
 
   Verdict v;
   v.study = "validation";

@@ -63,7 +63,7 @@ double celerity_between(const std::vector<double>& x, const std::vector<double>&
 
 }  // namespace
 
-Verdict run_profiles(const std::string& dir, Form form, int jobs) {
+Verdict run_profiles(const std::string& dir, Form form, const SweepOptions& sweep) {
   const auto t0 = std::chrono::steady_clock::now();
   Verdict v;
   v.study = "profiles";
@@ -107,7 +107,7 @@ Verdict run_profiles(const std::string& dir, Form form, int jobs) {
                             .elevation_m);
       rec.profiles.push_back(std::move(p));
     };
-    const auto res = run_sweep(thesis_case_scene(c), {k}, jobs, hook);
+    const auto res = run_sweep(thesis_case_scene(c), {k}, sweep, hook);
     const auto& r = res.front();
     v.particle_steps += r.particle_steps;
     if (!r.run.health.ok) {
@@ -185,7 +185,7 @@ Verdict run_profiles(const std::string& dir, Form form, int jobs) {
   return v;
 }
 
-Verdict run_snapshots(const std::string& dir, Form form, int jobs) {
+Verdict run_snapshots(const std::string& dir, Form form, const SweepOptions& sweep) {
   const auto t0 = std::chrono::steady_clock::now();
   Verdict v;
   v.study = "snapshots";
@@ -211,7 +211,7 @@ Verdict run_snapshots(const std::string& dir, Form form, int jobs) {
     written.emplace_back(t, vtu);
     max_speed = std::max(max_speed, fl.max_fluid_speed());
   };
-  const auto res = run_sweep(thesis_case_scene(1), {k}, jobs, hook);
+  const auto res = run_sweep(thesis_case_scene(1), {k}, sweep, hook);
   const auto& r = res.front();
   io::write_pvd(dir + "/frames/snapshots.pvd", written);
   v.particle_steps = r.particle_steps;

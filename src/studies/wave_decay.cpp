@@ -78,7 +78,7 @@ void plot(const std::string& dir, const std::vector<CaseResult>& res, const std:
 
 }  // namespace
 
-Verdict run_wave_decay(const std::string& dir, Form form, int jobs) {
+Verdict run_wave_decay(const std::string& dir, Form form, const SweepOptions& sweep) {
   const bool quick = form != Form::full;
   const auto t0 = std::chrono::steady_clock::now();
   const std::string base = quick ? "studies/wave-decay/quick.toml" : "studies/wave-decay/base.toml";
@@ -90,14 +90,7 @@ Verdict run_wave_decay(const std::string& dir, Form form, int jobs) {
       k.overrides.push_back("resolution.particles_per_depth=" + std::to_string(n));
       cases.push_back(k);
     }
-  // Run the finest (longest) cases first, so the parallel jobs end together.
-  std::vector<std::size_t> order(cases.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = (rows.size() - 1 - k / configs.size()) + rows.size() * (k % configs.size());
-  std::vector<Case> sorted;
-  for (std::size_t k : order) sorted.push_back(cases[k]);
-  auto res_sorted = run_sweep(base, sorted, jobs);
-  std::vector<CaseResult> res(cases.size());
-  for (std::size_t k = 0; k < order.size(); ++k) res[order[k]] = std::move(res_sorted[k]);
+  auto res = run_sweep(base, cases, sweep);  // longest first, cores shared (run_sweep)
   std::vector<Decay> dec;
   for (const auto& r : res) dec.push_back(analyse(r));
   const auto& spec = res.front().spec;

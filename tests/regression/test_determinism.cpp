@@ -5,7 +5,11 @@
 #include <omp.h>
 
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "flume/simulation.hpp"
 #include "io/scene.hpp"
@@ -61,9 +65,9 @@ struct Outcome {
   long steps;
 };
 
-Outcome run_with(int threads) {
+Outcome run_with(int threads, const std::vector<std::string>& overrides = {}) {
   omp_set_num_threads(threads);
-  const auto spec = io::parse_scene(scene, "determinism.toml");
+  const auto spec = io::parse_scene(scene, "determinism.toml", overrides);
   flume::Flume fl(spec);
   Record rec;
   const auto res = flume::run(fl, flume::schedule_of(spec), rec);
@@ -77,6 +81,12 @@ Outcome run_with(int threads) {
     o.x[k] = f.x[i]; o.y[k] = f.y[i]; o.vx[k] = f.vx[i]; o.vy[k] = f.vy[i]; o.rho[k] = f.rho[i]; o.e[k] = f.e[i];
   }
   return o;
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = a.size() == b.size() ? 0.0 : 1e300;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -94,4 +104,19 @@ BOOST_AUTO_TEST_CASE(one_and_two_threads_agree_bit_for_bit) {
   BOOST_TEST(same_bits(a.vy, b.vy));
   BOOST_TEST(same_bits(a.rho, b.rho));
   BOOST_TEST(same_bits(a.e, b.e));
+}
+
+// The Verlet lists never miss a pair: with no skin the lists are rebuilt every step from the
+// exact support; with the default skin they are kept for many steps. The entries beyond the
+// support add exactly zero, so the two runs differ only by the order of the sums (rounding,
+// ~1e-16 per step). A missed pair would show as a difference of order the wave itself.
+BOOST_AUTO_TEST_CASE(verlet_lists_agree_with_lists_rebuilt_every_step) {
+  const Outcome exact = run_with(1, {"physics.neighbour_skin=0"}), kept = run_with(1);
+  BOOST_TEST(exact.steps == kept.steps);
+  BOOST_TEST(max_difference(exact.eta, kept.eta) < 1e-9);   // m
+  BOOST_TEST(max_difference(exact.x, kept.x) < 1e-9);       // m
+  BOOST_TEST(max_difference(exact.y, kept.y) < 1e-9);
+  BOOST_TEST(max_difference(exact.vx, kept.vx) < 1e-8);     // m/s
+  BOOST_TEST(max_difference(exact.vy, kept.vy) < 1e-8);
+  BOOST_TEST(max_difference(exact.rho, kept.rho) < 1e-6);   // kg/m^3, of 1000
 }

@@ -1,4 +1,4 @@
-// The cell-linked list finds exactly the pairs a brute-force search finds.
+// The cell-linked list and the Verlet lists find exactly the pairs a brute-force search finds.
 #define BOOST_TEST_MODULE neighbours
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
@@ -6,6 +6,7 @@
 #include <set>
 
 #include "sph/neighbour_grid.hpp"
+#include "sph/neighbour_list.hpp"
 
 BOOST_AUTO_TEST_CASE(grid_equals_brute_force) {
   std::mt19937 rng(42);
@@ -44,4 +45,45 @@ BOOST_AUTO_TEST_CASE(sort_is_a_stable_permutation) {
   std::vector<std::uint32_t> perm;
   grid.sort(x.data(), y.data(), x.size(), perm);
   BOOST_TEST((perm == std::vector<std::uint32_t>{1, 3, 0, 2}));
+}
+
+// The Verlet list holds exactly the brute-force neighbours within its radius, in the grid's
+// order, each row padded to a multiple of NeighbourList::pad with real indices.
+BOOST_AUTO_TEST_CASE(verlet_list_equals_brute_force) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(0.0, 3.0), uy(0.0, 1.0);
+  const std::size_t n = 3000, nq = 500;
+  const double radius = 0.11;
+  std::vector<double> x(n), y(n), xq(nq), yq(nq);
+  for (std::size_t i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); }
+  for (std::size_t i = 0; i < nq; ++i) { xq[i] = ux(rng); yq[i] = uy(rng); }
+  sph::NeighbourGrid grid(0, 0, 3, 1, radius);
+  std::vector<std::uint32_t> perm;
+  grid.sort(x.data(), y.data(), n, perm);
+  std::vector<double> xs(n), ys(n);
+  for (std::size_t k = 0; k < n; ++k) { xs[k] = x[perm[k]]; ys[k] = y[perm[k]]; }
+  for (const bool same : {true, false}) {
+    const double* qx = same ? xs.data() : xq.data();
+    const double* qy = same ? ys.data() : yq.data();
+    const std::size_t rows = same ? n : nq;
+    sph::NeighbourList list;
+    list.build(grid, qx, qy, rows, xs.data(), ys.data(), radius, same);
+    BOOST_TEST(list.rows() == rows);
+    std::size_t found = 0;
+    for (std::size_t i = 0; i < rows; ++i) {
+      std::vector<std::uint32_t> brute;
+      for (std::uint32_t j = 0; j < n; ++j)
+        if (!(same && j == i) && std::hypot(qx[i] - xs[j], qy[i] - ys[j]) < radius) brute.push_back(j);
+      const std::uint32_t* r = list.row(i);
+      std::vector<std::uint32_t> got(r, r + list.size(i));
+      std::sort(got.begin(), got.end());
+      BOOST_TEST((got == brute), "row " << i << ": list " << got.size() << " brute " << brute.size());
+      BOOST_TEST(list.padded_size(i) % sph::NeighbourList::pad == 0u);
+      BOOST_TEST(list.padded_size(i) >= list.size(i));
+      BOOST_TEST(list.padded_size(i) < list.size(i) + sph::NeighbourList::pad);
+      for (std::uint32_t k = list.size(i); k < list.padded_size(i); ++k) BOOST_TEST(r[k] < n);
+      found += got.size();
+    }
+    BOOST_TEST(found > rows);  // real neighbourhoods were exercised
+  }
 }
