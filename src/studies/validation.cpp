@@ -2,8 +2,8 @@
 // theory (Biesel height, dispersion phase) and, for case 2, Stokes second order for the bound
 // second harmonic, where the Ursell number says whether it applies. Each case runs with the
 // thesis preset at the thesis's 10 particles per depth and with the modern preset at the
-// production resolution (case 1: 20 per depth, dx = 0.04 m; case 2: 15 per depth; the full
-// form adds case 2 at 20). Base scenes: studies/validation/case1.toml, case2.toml.
+// production resolution, 15 per depth (dx = 0.053 m in case 1, 0.027 m in case 2); the full
+// form adds both cases at 20 per depth. Base scenes: studies/validation/case1.toml, case2.toml.
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -38,8 +38,11 @@ Verdict run_validation(const std::string& dir, Form form, const SweepOptions& sw
   if (form == Form::quick) {
     runs = {{1, "modern", 10, true}, {2, "modern", 10, true}};
   } else {
-    runs = {{1, "thesis", 10, false}, {1, "modern", 20, true}, {2, "thesis", 10, false}, {2, "modern", 15, true}};
-    if (form == Form::full) runs.push_back({2, "modern", 20, true});
+    runs = {{1, "thesis", 10, false}, {1, "modern", 15, true}, {2, "thesis", 10, false}, {2, "modern", 15, true}};
+    if (form == Form::full) {
+      runs.push_back({1, "modern", 20, true});
+      runs.push_back({2, "modern", 20, true});
+    }
   }
   // One sweep over both cases (each with its own base scene), so the two cores stay busy.
   std::vector<Case> cases;
