@@ -21,6 +21,20 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+# What a run's results depend on, hashed into generated/solver_identity.hpp (the run cache's key).
+file(GLOB_RECURSE SPHFLUME_SOLVER_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/sph/* ${CMAKE_SOURCE_DIR}/src/flume/* ${CMAKE_SOURCE_DIR}/src/waves/*
+  ${CMAKE_SOURCE_DIR}/src/io/scene.cpp ${CMAKE_SOURCE_DIR}/src/io/scene.hpp)
+string(REPLACE ";" "\n" SPHFLUME_SOLVER_SOURCE_LINES "${SPHFLUME_SOLVER_SOURCES}")
+file(WRITE ${CMAKE_BINARY_DIR}/generated/solver_sources.txt "${SPHFLUME_SOLVER_SOURCE_LINES}\n")
+set(SPHFLUME_IDENTITY_HEADER ${CMAKE_BINARY_DIR}/generated/solver_identity.hpp)
+add_custom_command(OUTPUT ${SPHFLUME_IDENTITY_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${SPHFLUME_IDENTITY_HEADER} -DSOURCES_FILE=${CMAKE_BINARY_DIR}/generated/solver_sources.txt
+          "-DIDENTITY_EXTRA=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/solver_identity.cmake
+  DEPENDS ${SPHFLUME_SOLVER_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/solver_identity.cmake ${CMAKE_SOURCE_DIR}/CMakeLists.txt
+  COMMENT "Hashing the solver sources (run-cache identity)")
+
 # The library: solver core, flume, wave theory, input/output. The CLI and tests link it.
 add_library(sphflume_core STATIC
   src/sph/neighbour_grid.cpp
@@ -42,6 +56,7 @@ add_library(sphflume_core STATIC
   src/io/plots.cpp
   src/io/csv.cpp
   src/studies/study.cpp
+  ${SPHFLUME_IDENTITY_HEADER}
   src/studies/registry.cpp
   src/studies/wave_decay.cpp
   src/studies/open_boundary.cpp
@@ -51,7 +66,7 @@ add_library(sphflume_core STATIC
   src/studies/visualisation.cpp
   src/studies/accuracy_cost.cpp
 )
-target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl
   PkgConfig::TOMLPP nlohmann_json::nlohmann_json
   Boost::iostreams Boost::system Boost::filesystem)

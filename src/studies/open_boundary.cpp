@@ -38,6 +38,13 @@ const PresetForm thesis_form{"thesis preset, 10 per depth", {"scene.preset=\"the
 const PresetForm modern_form{"modern preset, 10 per depth", {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"}};
 const PresetForm modern_fine_form{"modern preset, 20 per depth", {"scene.preset=\"modern\"", "resolution.particles_per_depth=20"}};
 
+// How far the Kr of one configuration moves under a rounding-level change of the computation:
+// the build before the Verlet lists and the one after differ only in the order of the sums,
+// and moved the modern preset's Kr by 0.01 to 0.04 (vertical plates, lattice, the spacings
+// and lengths) and by 0.062 (horizontal plates, 0.180 -> 0.118). Differences below this
+// are not evidence for one configuration over another.
+constexpr double kr_reproducibility = 0.06;
+
 // Positions in wavelengths (see the header).
 constexpr double zone_start_L = 5.5;
 const std::vector<double> upstream_L{1.5, 2.5, 3.5}, separation_L{4.5, 4.6, 4.75};
@@ -178,9 +185,23 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
     if (best == absorbers.size()) m << forms[f].label << ": no case could be analysed";
     else {
       const auto& o = out[f * absorbers.size() + best];
+      std::size_t thesis = absorbers.size();
+      for (std::size_t a = 0; a < absorbers.size(); ++a)
+        if (absorbers[a].label.find(thesis_best) != std::string::npos && out[f * absorbers.size() + a].ok) thesis = a;
       m << forms[f].label << ": the structure that reflects least is " << absorbers[best].label << " (Kr " << o.Kr_corrected
-        << " decay-corrected, " << o.Kr << " as measured); the thesis found " << thesis_best << " best: "
-        << (absorbers[best].label.find(thesis_best) != std::string::npos ? "its conclusion holds here" : "its conclusion does not hold here");
+        << " decay-corrected, " << o.Kr << " as measured); the thesis found " << thesis_best << " best: ";
+      if (thesis == best) m << "its conclusion holds here";
+      else if (thesis == absorbers.size()) m << "that case could not be analysed";
+      else {
+        const double gap = out[f * absorbers.size() + thesis].Kr_corrected - o.Kr_corrected;
+        if (gap <= kr_reproducibility)
+          m << "it reflects " << out[f * absorbers.size() + thesis].Kr_corrected << ", only " << gap
+            << " more, within the reproducibility of these Kr (" << kr_reproducibility
+            << ": a rounding-level change of the computation moves them that much), so the data do not decide";
+        else
+          m << "it reflects " << out[f * absorbers.size() + thesis].Kr_corrected << ", " << gap
+            << " more, beyond the reproducibility of these Kr (" << kr_reproducibility << "): its conclusion does not hold here";
+      }
       if (o.decay_per_L > 20)
         m << ". The scheme decays by " << o.decay_per_L << " % per wavelength in this form, so the reflected wave "
           << "reaching the gauges is much weaker than the one leaving the absorber and the decay correction, which "

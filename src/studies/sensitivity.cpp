@@ -26,6 +26,13 @@ namespace {
 
 struct Variant { std::string label, preset; int rows; double h_over_dx; };  // h_over_dx 0: the preset's
 
+// How far the height error at L of one configuration moves under a rounding-level change of the
+// computation (the builds before and after the Verlet lists differ only in the order of the
+// sums): by at most 0.3 percentage points at h >= 1.2 dx and in the particle-count runs, but
+// by 1 point at h = 0.8 dx and 6 points at h = 1.0 dx, where a particle has 8 to 12 neighbours
+// and the lattice's motion is irregular. Gaps below 1 point are not evidence.
+constexpr double height_reproducibility_points = 1.0;
+
 Case case_of(const Variant& v) {
   Case c{v.label, {"scene.preset=\"" + v.preset + "\"", "resolution.particles_per_depth=" + std::to_string(v.rows)}};
   // The preset's own ratio is left to the preset, so the run is the same scene as the other
@@ -206,7 +213,20 @@ Verdict run_smoothing_length(const std::string& dir, Form form, const SweepOptio
     const std::size_t b2 = best_run(o, [&](std::size_t k) { return k != b; });
     f << "Nearest Biesel at L: " << o.res[b].c.label << " (height error " << 100 * o.records[b].H1_error_L << " %";
     if (b2 < o.res.size()) f << "; next " << o.res[b2].c.label << ", " << 100 * o.records[b2].H1_error_L << " %";
-    f << "); the thesis found h = 1.2 dx best: " << (vs[b].h_over_dx == 1.2 ? "this holds here" : "this does not hold here");
+    f << "); the thesis found h = 1.2 dx best: ";
+    std::size_t thesis = o.res.size();
+    for (std::size_t k = 0; k < vs.size(); ++k)
+      if (vs[k].h_over_dx == 1.2 && o.res[k].run.health.ok) thesis = k;
+    if (thesis == b) f << "this holds here";
+    else if (thesis == o.res.size()) f << "that run did not finish";
+    else {
+      const double gap = 100 * (std::abs(o.records[thesis].H1_error_L) - std::abs(o.records[b].H1_error_L));
+      f << "h = 1.2 dx is " << gap << " points further from Biesel, "
+        << (gap <= height_reproducibility_points
+                ? "within the reproducibility of these heights (a rounding-level change of the computation moves them by up to "
+                  "0.3 points at h >= 1.2 dx), so h = 1.2, 1.5 and 2 dx are not distinguished here"
+                : "beyond the reproducibility of these heights: this does not hold here");
+    }
     v.findings.push_back(f.str());
   }
   for (std::size_t k = 0; k < o.res.size(); ++k) {

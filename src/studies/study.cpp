@@ -15,6 +15,7 @@
 
 #include "flume/flume.hpp"
 #include "io/outputs.hpp"
+#include "solver_identity.hpp"
 #include "io/scene.hpp"
 
 namespace studies {
@@ -65,16 +66,10 @@ std::uint64_t fnv1a(const std::string& data, std::uint64_t h = 14695981039346656
   return h;
 }
 
-// The build's identity: a hash of the running executable, so a rebuilt solver never reads the
-// runs of another build.
-std::string build_identity() {
-  std::ifstream in("/proc/self/exe", std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::ostringstream id;
-  id << std::hex << fnv1a(ss.str()) << '-' << ss.str().size();
-  return id.str();
-}
+// The solver's identity: a hash of the sources a run's results depend on and of the compiler
+// and flags (cmake/solver_identity.cmake), so a changed solver never reads another's runs,
+// while a changed study driver or figure keeps them.
+std::string build_identity() { return SPHFLUME_SOLVER_IDENTITY; }
 
 nlohmann::json to_json(const CaseResult& r, const std::string& scene) {
   const auto& h = r.run.health;
