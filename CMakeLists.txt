@@ -66,6 +66,12 @@ add_library(sphflume_core STATIC
   src/studies/visualisation.cpp
   src/studies/accuracy_cost.cpp
 )
+# GCC 12 reports -Wmaybe-uninitialized inside Eigen's AVX-512 packet code (a known false
+# positive of that compiler with -march=native); silence it for the files that use Eigen only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/waves/obstacle.cpp src/waves/harmonics.cpp src/waves/reflection.cpp src/io/scene.cpp
+    PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endif()
 target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl
   PkgConfig::TOMLPP nlohmann_json::nlohmann_json

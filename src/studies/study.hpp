@@ -45,7 +45,7 @@ struct Case {
   std::string label;
   std::vector<std::string> overrides;
   double frame_interval_s = 0;  // > 0: the sweep's frame hook sees the flume at these times
-  std::string scene;            // this case's base scene; empty: the sweep's
+  std::string scene = {};       // this case's base scene; empty: the sweep's
 };
 
 struct CaseResult {
