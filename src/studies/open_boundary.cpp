@@ -190,7 +190,8 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
         if (absorbers[a].label.find(thesis_best) != std::string::npos && out[f * absorbers.size() + a].ok) thesis = a;
       m << forms[f].label << ": the structure that reflects least is " << absorbers[best].label << " (Kr " << o.Kr_corrected
         << " decay-corrected, " << o.Kr << " as measured); the thesis found " << thesis_best << " best: ";
-      if (thesis == best) m << "its conclusion holds here";
+      if (o.decay_per_L > 20) m << "this form cannot judge it";
+      else if (thesis == best) m << "its conclusion holds here";
       else if (thesis == absorbers.size()) m << "that case could not be analysed";
       else {
         const double gap = out[f * absorbers.size() + thesis].Kr_corrected - o.Kr_corrected;
