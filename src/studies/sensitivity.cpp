@@ -224,7 +224,7 @@ Verdict run_smoothing_length(const std::string& dir, Form form, const SweepOptio
       f << "h = 1.2 dx is " << gap << " points further from Biesel, "
         << (gap <= height_reproducibility_points
                 ? "within the reproducibility of these heights (a rounding-level change of the computation moves them by up to "
-                  "0.3 points at h >= 1.2 dx), so h = 1.2, 1.5 and 2 dx are not distinguished here"
+                  "0.3 points at h >= 1.2 dx), so h = 1.2 dx and " + o.res[b].c.label + " are not distinguished here"
                 : "beyond the reproducibility of these heights: this does not hold here");
     }
     v.findings.push_back(f.str());
