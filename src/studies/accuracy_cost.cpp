@@ -102,7 +102,7 @@ Verdict run_accuracy_cost(const std::string& dir, Form form, const SweepOptions&
     Gnuplot gp;
     gp << io::figure_output(dir + "/accuracy_cost", ext, 1300, 1200);
     gp << "set multiplot layout 2,1 title 'What accuracy costs: thesis case 2, first-harmonic height error at L against "
-          "wall time (two runs at a time on 2 cores; a sweep's last run takes both once alone)'\n"
+          "wall time (two runs at a time on 2 cores; the last run of a sweep takes both once alone)'\n"
        << "set logscale xy\nset grid\nset key outside right\nset yrange [0.1:100]\nset xrange [10:3000]\n";
     for (std::size_t pi = 0; pi < panels.size(); ++pi) {
       const auto& err = *panels[pi].err;
