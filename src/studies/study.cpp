@@ -66,10 +66,6 @@ std::uint64_t fnv1a(const std::string& data, std::uint64_t h = 14695981039346656
   return h;
 }
 
-// The solver's identity: a hash of the sources a run's results depend on and of the compiler
-// and flags (cmake/solver_identity.cmake), so a changed solver never reads another's runs,
-// while a changed study driver or figure keeps them.
-std::string build_identity() { return SPHFLUME_SOLVER_IDENTITY; }
 
 nlohmann::json to_json(const CaseResult& r, const std::string& scene) {
   const auto& h = r.run.health;
@@ -124,7 +120,6 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
   std::vector<std::size_t> copy_of(cases.size());
   std::vector<bool> done(cases.size(), false);
   const bool caching = !options.run_cache.empty();
-  const std::string build = caching ? build_identity() : "";
   std::map<std::string, std::size_t> first_with;
   // Parse every scene first: a bad override fails before any compute is spent.
   for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -145,7 +140,7 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
     if (!fresh) { copy_of[k] = it->second; done[k] = true; continue; }
     if (!caching) continue;
     std::ostringstream name;
-    name << options.run_cache << '/' << std::hex << fnv1a(build + '\n' + scene[k]) << ".json";
+    name << options.run_cache << '/' << std::hex << fnv1a(std::string(SPHFLUME_SOLVER_IDENTITY) + '\n' + scene[k]) << ".json";
     cache_file[k] = name.str();
     if (read_cached(cache_file[k], scene[k], out[k])) {
       done[k] = true;

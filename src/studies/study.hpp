@@ -68,9 +68,10 @@ struct SweepOptions {
 // frame_index)` is called at every frame of a case with a frame interval; it runs on the case's
 // worker thread, so it must only touch that case's data.
 //
-// The run cache: a run without frames is stored in run_cache under a hash of this executable
-// and of the canonical scene (io::canonical_scene), and a later sweep asking for the same scene
-// from the same build reads it back instead of running it (bit for bit the same records; its
+// The run cache: a run without frames is stored in run_cache under a hash of the solver's
+// identity (its sources, compiler and flags: cmake/solver_identity.cmake) and of the canonical
+// scene (io::canonical_scene), and a later sweep asking for the same scene of the same solver
+// reads it back instead of running it (bit for bit the same records; its
 // wall time is that of the original run). A case repeated within a sweep runs once.
 using FrameHook = std::function<void(std::size_t, const flume::Flume&, int)>;
 std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases,
