@@ -65,6 +65,9 @@ add_library(sphflume_core STATIC
   src/studies/sensitivity.cpp
   src/studies/visualisation.cpp
   src/studies/accuracy_cost.cpp
+  src/studies/breakwater.cpp
+  src/studies/breakwater_studies.cpp
+  src/studies/breakwater_flow.cpp
 )
 # GCC 12 reports -Wmaybe-uninitialized inside Eigen's AVX-512 packet code (a known false
 # positive of that compiler with -march=native); silence it for the files that use Eigen only.
@@ -112,4 +115,5 @@ sphflume_test(test_determinism tests/regression/test_determinism.cpp)
 sphflume_test(test_wave_decay_short tests/regression/test_wave_decay_short.cpp)
 sphflume_test(test_open_boundary_short tests/regression/test_open_boundary_short.cpp)
 sphflume_test(test_validation_short tests/regression/test_validation_short.cpp)
+sphflume_test(test_breakwater_short tests/regression/test_breakwater_short.cpp)
 set_tests_properties(test_scene_errors PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

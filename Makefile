@@ -6,7 +6,8 @@ JOBS    ?= $(shell nproc)
 SPHFLUME = $(BUILD)/sphflume
 # The studies `sphflume study --list` knows (src/studies/registry.cpp); their base scenes are under studies/.
 STUDIES  = wave-decay open-boundary-type open-boundary-spacing open-boundary-length validation profiles snapshots \
-           smoothing-length particle-count accuracy-cost
+           smoothing-length particle-count accuracy-cost \
+           breakwater-surface breakwater-velocity reflection-frequency reflection-height reflection-width
 # FULL=1: every study in its full form (adds the finest resolutions; hours).
 FORM     = $(if $(FULL),--full,)
 

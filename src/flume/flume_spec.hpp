@@ -11,12 +11,25 @@ namespace flume {
 
 struct Point { double x, y; };
 
+// One sine of a multisine paddle signal: X_j(t) = (S_j/2) sin(2 pi t / T_j + phase_j).
+struct SineComponent {
+  double period_s = 0, stroke_m = 0, phase_rad = 0;
+  double height_m = 0;  // its target far-field height (S_j from Biesel)
+};
+
 struct WavemakerSpec {
   enum class Type { None, Piston } type = Type::None;
-  double period_s = 0;        // regular motion X(t) = S/2 sin(omega t)
-  double stroke_m = 0;        // full excursion S (given, or from height_m via Biesel)
-  std::optional<double> height_m;  // target height; the stroke is derived if given
-  double ramp_periods = 0;    // smooth start over this many periods
+  // "regular": X(t) = S/2 sin(omega t). "multisine": a periodic broadband signal, the sum of
+  // the components (odd multiples of 1/repeat_s in a frequency band, each stroke scaled by
+  // Biesel's transfer function for a target height, Schroeder phases), repeating every repeat_s.
+  enum class Signal { Regular, Multisine } signal = Signal::Regular;
+  double period_s = 0;        // regular motion's period (0 for a multisine)
+  double stroke_m = 0;        // full excursion S (given, or from height_m via Biesel); multisine: sum of S_j
+  std::optional<double> height_m;  // target height; the stroke is derived if given (multisine: per component)
+  double ramp_periods = 0;    // smooth start over this many periods (regular)
+  double ramp_s = 0;          // smooth start over this time (multisine)
+  double repeat_s = 0;        // multisine: the signal's period
+  std::vector<SineComponent> components;  // multisine
   std::string trajectory_csv; // measured paddle displacement (t, x) instead of the sine
   std::vector<double> trajectory_t, trajectory_x;
 };

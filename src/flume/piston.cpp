@@ -9,7 +9,12 @@ namespace flume {
 PistonMotion::PistonMotion(const WavemakerSpec& s)
     : half_stroke_(0.5 * s.stroke_m),
       omega_(s.period_s > 0 ? 2.0 * std::numbers::pi / s.period_s : 0.0),
-      ramp_s_(s.ramp_periods * s.period_s), t_(s.trajectory_t), x_(s.trajectory_x) {}
+      ramp_s_(s.ramp_periods * s.period_s), t_(s.trajectory_t), x_(s.trajectory_x) {
+  if (s.signal == WavemakerSpec::Signal::Multisine) {
+    ramp_s_ = s.ramp_s;
+    for (const auto& c : s.components) sines_.push_back({0.5 * c.stroke_m, 2.0 * std::numbers::pi / c.period_s, c.phase_rad});
+  }
+}
 
 sph::RigidState PistonMotion::operator()(double t) const {
   sph::RigidState r;
@@ -32,6 +37,19 @@ sph::RigidState PistonMotion::operator()(double t) const {
     dw = 0.5 * k * std::sin(k * t);
     ddw = 0.5 * k * k * std::cos(k * t);
   }
+  if (!sines_.empty()) {
+    double x = 0, v = 0, a = 0;
+    for (const Sine& q : sines_) {
+      const double s = std::sin(q.omega * t + q.phase), c = std::cos(q.omega * t + q.phase);
+      x += q.half_stroke * s;
+      v += q.half_stroke * q.omega * c;
+      a -= q.half_stroke * q.omega * q.omega * s;
+    }
+    r.dx = x * w;
+    r.vx = v * w + x * dw;
+    r.ax = a * w + 2.0 * v * dw + x * ddw;
+    return r;
+  }
   const double s = std::sin(omega_ * t), c = std::cos(omega_ * t);
   r.dx = half_stroke_ * s * w;
   r.vx = half_stroke_ * (omega_ * c * w + s * dw);
@@ -45,6 +63,11 @@ double PistonMotion::max_speed_mps() const {
     for (std::size_t k = 1; k < t_.size(); ++k)
       m = std::max(m, std::abs((x_[k] - x_[k - 1]) / (t_[k] - t_[k - 1])));
     return m;
+  }
+  if (!sines_.empty()) {
+    double m = 0, x = 0;
+    for (const Sine& q : sines_) { m += q.half_stroke * q.omega; x += q.half_stroke; }
+    return m + x * (ramp_s_ > 0 ? 0.5 * std::numbers::pi / ramp_s_ : 0.0);
   }
   // |dX/dt| <= S/2 (omega + pi/(2 t_r)) bounds the ramped motion too.
   return half_stroke_ * (omega_ + (ramp_s_ > 0 ? 0.5 * std::numbers::pi / ramp_s_ : 0.0));

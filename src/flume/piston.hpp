@@ -1,5 +1,6 @@
-// Piston wavemaker motion: X(t) = (S/2) sin(omega t) times a smooth ramp, or a measured
-// displacement record interpolated linearly (thesis sec. II, piston wavemaker).
+// Piston wavemaker motion: X(t) = (S/2) sin(omega t) times a smooth ramp, a multisine
+// sum_j (S_j/2) sin(omega_j t + phi_j) times the same ramp, or a measured displacement record
+// interpolated linearly (thesis sec. II, piston wavemaker).
 #pragma once
 #include <vector>
 
@@ -17,6 +18,8 @@ class PistonMotion {
 
  private:
   double half_stroke_ = 0, omega_ = 0, ramp_s_ = 0;
+  struct Sine { double half_stroke, omega, phase; };
+  std::vector<Sine> sines_;    // multisine components, if any
   std::vector<double> t_, x_;  // trajectory record, if any
 };
 

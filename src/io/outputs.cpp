@@ -191,6 +191,16 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
         w["biesel_height_m"] = wm.stroke_m * waves::piston_height_over_stroke(lw.kh);
       }
     }
+    if (wm.signal == flume::WavemakerSpec::Signal::Multisine) {
+      w["signal"] = "multisine";
+      w["repeat_s"] = wm.repeat_s;
+      w["ramp_s"] = wm.ramp_s;
+      json comps = json::array();
+      for (const auto& c : wm.components)
+        comps.push_back({{"frequency_hz", 1.0 / c.period_s}, {"stroke_m", c.stroke_m}, {"phase_rad", c.phase_rad},
+                         {"biesel_height_m", c.height_m}});
+      w["components"] = comps;
+    }
     j["wavemaker"] = w;
   }
   return j;

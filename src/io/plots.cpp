@@ -71,7 +71,8 @@ void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std
   }
 }
 
-void plot_snapshot(const std::string& dir, const flume::Flume& fl, const std::string& name, double x_max_m) {
+void plot_snapshot(const std::string& dir, const flume::Flume& fl, const std::string& name, double x_max_m,
+                   double x_min_m) {
   const auto& f = fl.solver().fluid();
   const auto& w = fl.solver().walls();
   const auto& spec = fl.spec();
@@ -81,12 +82,13 @@ void plot_snapshot(const std::string& dir, const flume::Flume& fl, const std::st
     x1 = std::min(x1, 2.5 * lw.wavelength_m);
   }
   if (x_max_m > 0) x1 = x_max_m;
-  const double x0 = -spec.spacing_m - 0.5 * spec.wavemaker.stroke_m;
+  const double x0 = std::isfinite(x_min_m) ? x_min_m : -spec.spacing_m - 0.5 * spec.wavemaker.stroke_m;
   std::vector<std::tuple<double, double, double>> pts;
   std::vector<std::tuple<double, double, double, double>> arrows;
   std::vector<std::pair<double, double>> wall;
-  double vmax = 1e-12;
-  for (std::size_t i = 0; i < f.size(); ++i) vmax = std::max(vmax, std::hypot(f.vx[i], f.vy[i]));
+  double vmax = 1e-12;  // over the particles in view
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.x[i] >= x0 && f.x[i] <= x1) vmax = std::max(vmax, std::hypot(f.vx[i], f.vy[i]));
   const double scale = 2.0 * spec.spacing_m / vmax;  // the fastest particle's arrow is 2 dx long
   std::size_t in_view = 0;
   for (std::size_t i = 0; i < f.size(); ++i) in_view += (f.x[i] >= x0 && f.x[i] <= x1);

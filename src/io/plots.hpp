@@ -1,6 +1,7 @@
 // Figures drawn with gnuplot through gnuplot-iostream; each is written as PNG (to look at)
 // and PDF (for the report).
 #pragma once
+#include <limits>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -21,9 +22,9 @@ double linear_theory_elevation(const flume::FlumeSpec& spec, double x_m, double 
 void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std::vector<double>& t,
                  const std::vector<std::vector<double>>& eta);
 // <dir>/<name>.png/.pdf: particles coloured by speed with velocity vectors, at the current time,
-// from the paddle to x_max_m (0: 2.5 wavelengths or the tank's end).
+// from x_min_m (NaN: the paddle) to x_max_m (0: 2.5 wavelengths or the tank's end).
 void plot_snapshot(const std::string& dir, const flume::Flume& flume, const std::string& name = "snapshot",
-                   double x_max_m = 0);
+                   double x_max_m = 0, double x_min_m = std::numeric_limits<double>::quiet_NaN());
 
 // obstacle_curves.png/.pdf: Kr and Kt of submerged rectangles against kh. series[s] holds
 // (kh, Kr, Kt) rows for the label labels[s].

@@ -171,8 +171,21 @@ void apply_override(toml::table& root, const std::string& ov, const std::string&
   toml::table* t = &root;
   std::string rest = path;
   for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
-    const std::string part = rest.substr(0, dot);
+    std::string part = rest.substr(0, dot);
     rest = rest.substr(dot + 1);
+    // "obstacle[0]" names the first table of an array of tables ([[obstacle]]).
+    if (const auto br = part.find('['); br != std::string::npos && part.back() == ']') {
+      const std::string name = part.substr(0, br), index = part.substr(br + 1, part.size() - br - 2);
+      toml::array* arr = t->get(name) ? t->get(name)->as_array() : nullptr;
+      std::size_t i = 0;
+      try { i = std::stoul(index); } catch (const std::exception&) {
+        throw SceneError(file, 0, path, "--set index [" + index + "] is not a number");
+      }
+      if (!arr || !arr->is_array_of_tables() || i >= arr->size())
+        throw SceneError(file, 0, path, "--set path names no [[" + name + "]] table number " + index);
+      t = arr->get(i)->as_table();
+      continue;
+    }
     toml::node* n = t->get(part);
     if (!n) { t->insert(part, toml::table{}); n = t->get(part); }
     if (!n->is_table()) throw SceneError(file, 0, path, "--set path does not name a table");
@@ -316,6 +329,27 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
         w.trajectory_csv = csv;
         for (const auto& [t, x] : rows) { w.trajectory_t.push_back(t); w.trajectory_x.push_back(x); }
         w.period_s = wm.number("period_s", 0.0, 0, 1e4);  // optional: for "L" gauges and reporting
+      } else if (wm.string("signal", "regular", {"regular", "multisine"}) == "multisine") {
+        // A periodic broadband signal (waves::piston_multisine); no single period.
+        w.signal = flume::WavemakerSpec::Signal::Multisine;
+        for (const char* k : {"period_s", "stroke_m", "ramp_periods"})
+          if (wt->contains(k)) wm.fail(k, "a multisine signal takes repeat_s, min_frequency_hz, max_frequency_hz, height_m and ramp_s");
+        w.repeat_s = wm.number("repeat_s", std::nullopt, 0, 1e4, true);
+        const double f_min = wm.number("min_frequency_hz", std::nullopt, 0, 100, true);
+        const double f_max = wm.number("max_frequency_hz", std::nullopt, f_min, 100);
+        w.height_m = wm.number("height_m", std::nullopt, 0, s.depth_m, true);
+        std::vector<waves::MultisineComponent> comps;
+        try {
+          comps = waves::piston_multisine(s.depth_m, w.repeat_s, f_min, f_max, *w.height_m);
+        } catch (const std::invalid_argument& e) {
+          wm.fail("max_frequency_hz", e.what());
+        }
+        w.stroke_m = 0;
+        for (const auto& c : comps) {
+          w.components.push_back({1.0 / c.frequency_hz, c.stroke_m, c.phase_rad, c.height_m});
+          w.stroke_m += c.stroke_m;  // bounds the excursion
+        }
+        w.ramp_s = wm.number("ramp_s", 2.0 / f_min, 0, 1e4);
       } else {
         w.period_s = wm.number("period_s", std::nullopt, 0, 1e4, true);
         const bool has_stroke = wm.has("stroke_m"), has_height = wm.has("height_m");
@@ -385,7 +419,9 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   // [[obstacle]]
   if (const toml::node* on = top.node("obstacle")) {
     const toml::array* arr = on->as_array();
-    if (!arr || !arr->is_array_of_tables()) throw SceneError(file, line_of(*on), "obstacle", "must be [[obstacle]] tables");
+    // An empty array (--set obstacle=[]) removes the scene's obstacles: the empty flume.
+    if (!arr || (!arr->empty() && !arr->is_array_of_tables()))
+      throw SceneError(file, line_of(*on), "obstacle", "must be [[obstacle]] tables");
     int idx = 0;
     for (const toml::node& e : *arr) {
       Reader o(*e.as_table(), "obstacle[" + std::to_string(idx) + "]", file, line_of(e));

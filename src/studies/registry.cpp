@@ -13,6 +13,11 @@ Verdict run_snapshots(const std::string& out_dir, Form form, const SweepOptions&
 Verdict run_smoothing_length(const std::string& out_dir, Form form, const SweepOptions& sweep);
 Verdict run_particle_count(const std::string& out_dir, Form form, const SweepOptions& sweep);
 Verdict run_accuracy_cost(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_breakwater_surface(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_breakwater_velocity(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_reflection_frequency(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_reflection_height(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_reflection_width(const std::string& out_dir, Form form, const SweepOptions& sweep);
 
 const std::map<std::string, StudyFn>& registry() {
   static const std::map<std::string, StudyFn> r{
@@ -26,6 +31,11 @@ const std::map<std::string, StudyFn>& registry() {
       {"smoothing-length", run_smoothing_length},
       {"particle-count", run_particle_count},
       {"accuracy-cost", run_accuracy_cost},
+      {"breakwater-surface", run_breakwater_surface},
+      {"breakwater-velocity", run_breakwater_velocity},
+      {"reflection-frequency", run_reflection_frequency},
+      {"reflection-height", run_reflection_height},
+      {"reflection-width", run_reflection_width},
   };
   return r;
 }

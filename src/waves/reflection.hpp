@@ -22,6 +22,7 @@ struct ReflectionResult {
   std::string method;
   std::vector<std::string> warnings;
   double t_from, t_to;
+  double period_s = 0;     // the wave period analysed
 };
 
 enum class ReflectionMethod { GodaSuzuki, MansardFunke };
@@ -31,5 +32,17 @@ enum class ReflectionMethod { GodaSuzuki, MansardFunke };
 ReflectionResult separate_reflection(const std::vector<double>& t, const std::vector<std::vector<double>>& records,
                                      const std::vector<double>& positions_m, double period_s, double depth_m,
                                      double t_from, double t_to, ReflectionMethod method, double g = 9.81);
+
+// Frequency-domain Mansard & Funke for a periodic broadband record (a multisine repeating every
+// repeat_s, components at orders n, i.e. frequencies n / repeat_s): each gauge's record over a
+// whole number of repeats is Fourier-analysed (least squares at every multiple of 1/repeat_s), and
+// the three-gauge least squares above is solved at each component's frequency with its own
+// wavenumber. A component whose placement is singular comes back with Kr = NaN and the reason
+// in its warnings.
+std::vector<ReflectionResult> separate_reflection_spectrum(const std::vector<double>& t,
+                                                           const std::vector<std::vector<double>>& records,
+                                                           const std::vector<double>& positions_m, double repeat_s,
+                                                           const std::vector<int>& orders, double depth_m,
+                                                           double t_from, double t_to, double g = 9.81);
 
 }  // namespace waves

@@ -59,4 +59,23 @@ double stokes2_elevation(double a, double k, double h, double theta) {
 
 double ursell_number(double H, double L, double h) { return H * L * L / (h * h * h); }
 
+std::vector<MultisineComponent> piston_multisine(double h, double repeat_s, double f_min, double f_max,
+                                                 double height_m, double g) {
+  if (!(repeat_s > 0) || !(f_min > 0) || !(f_max >= f_min) || !(height_m > 0))
+    throw std::invalid_argument("multisine: repeat_s, the band and the height must be positive");
+  const int n_lo = static_cast<int>(std::ceil(f_min * repeat_s - 1e-9)), n_hi = static_cast<int>(std::floor(f_max * repeat_s + 1e-9));
+  std::vector<int> orders;
+  for (int n = n_lo; n <= n_hi; ++n)
+    if (n % 2 == 1) orders.push_back(n);
+  if (orders.empty()) throw std::invalid_argument("multisine: no odd multiple of 1/repeat_s lies in the band");
+  const double N = static_cast<double>(orders.size()), pi = 3.141592653589793;
+  std::vector<MultisineComponent> out;
+  for (std::size_t j = 0; j < orders.size(); ++j) {
+    const double f = orders[j] / repeat_s, kh = dispersion(h, 1.0 / f, g).kh;
+    const double jj = static_cast<double>(j + 1);
+    out.push_back({f, height_m / piston_height_over_stroke(kh), -pi * jj * (jj - 1.0) / N, height_m});
+  }
+  return out;
+}
+
 }  // namespace waves

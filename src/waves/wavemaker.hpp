@@ -30,4 +30,17 @@ double stokes2_elevation(double amplitude_m, double k, double depth_m, double th
 double stokes2_second_harmonic(double amplitude_m, double k, double depth_m);
 double ursell_number(double height_m, double wavelength_m, double depth_m);
 
+// A periodic broadband piston signal for measuring a transfer function over a band in one run
+// (a "multisine"): the sum of sines at the odd multiples n / T_r of the repeat frequency 1/T_r in
+// [f_min, f_max], each with the stroke that Biesel's transfer function gives for the same target
+// height H, and Schroeder's (1970) low-peak phases phi_j = -pi j (j - 1) / N. Odd multiples only:
+// every second-order sum or difference frequency then falls on an even multiple, between the
+// components, so quadratic interactions do not bias the components' amplitudes. The signal
+// repeats exactly every T_r: over a whole number of repeats the components are orthogonal.
+struct MultisineComponent {
+  double frequency_hz, stroke_m, phase_rad, height_m;
+};
+std::vector<MultisineComponent> piston_multisine(double depth_m, double repeat_s, double f_min_hz,
+                                                 double f_max_hz, double height_m, double g = 9.81);
+
 }  // namespace waves

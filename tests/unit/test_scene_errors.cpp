@@ -2,6 +2,7 @@
 // exits with code 2 and writes nothing.
 #define BOOST_TEST_MODULE scene_errors
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -90,7 +91,17 @@ const Case cases[] = {
     {"unknown absorber type", 16, "x = \"0.5L\"\n[absorber]\ntype = \"beach\"", 18, "absorber.type"},
     {"probe outside the tank", 16, "x = \"0.5L\"\n[[probe]]\nx_m = 9.0\ny_m = 0.2", 18, "probe[0].x_m"},
     {"array of tables expected", 16, "x = \"0.5L\"\nprobe = 3", 17, "probe"},
+    {"multisine with a stroke", 12, "signal = \"multisine\"\nrepeat_s = 20.0", 14, "wavemaker.stroke_m"},
+    {"unknown signal", 12, "signal = \"chirp\"\nperiod_s = 1.5", 12, "wavemaker.signal"},
 };
+
+// A multisine scene: lines 10-16 replace the regular wavemaker of `good`.
+std::string multisine(const std::string& band) {
+  std::string text = good;
+  text.replace(text.find("x = \"0.5L\""), 10, "x = 1.0");  // no period for wavelengths
+  text = replace_line(text, 12, "signal = \"multisine\"\nrepeat_s = 20.0\n" + band + "\nheight_m = 0.01");
+  return replace_line(text, 16 + static_cast<int>(std::count(band.begin(), band.end(), '\n')), "");  // drop stroke_m
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_good_scene_parses) {
@@ -120,6 +131,39 @@ BOOST_AUTO_TEST_CASE(set_overrides_are_checked_too) {
   BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.depth_m=-1"}), io::SceneError);
   BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.colour=1"}), io::SceneError);
   BOOST_TEST(io::parse_scene(good, "x.toml", {"fluid.depth_m=0.6"}).depth_m == 0.6);
+}
+
+BOOST_AUTO_TEST_CASE(multisine_wavemaker) {
+  const auto s = io::parse_scene(multisine("min_frequency_hz = 0.5\nmax_frequency_hz = 1.2"), "m.toml");
+  BOOST_TEST(s.wavemaker.components.size() == 7u);  // odd n / 20 s in [0.5, 1.2] Hz
+  BOOST_TEST(s.wavemaker.period_s == 0.0);
+  BOOST_TEST(s.wavemaker.ramp_s == 4.0);  // two periods of the lowest frequency by default
+  double strokes = 0;
+  for (const auto& c : s.wavemaker.components) strokes += c.stroke_m;
+  BOOST_TEST(std::abs(s.wavemaker.stroke_m - strokes) < 1e-15);
+  // A band holding no odd multiple of 1/repeat_s is refused at its key.
+  try {
+    io::parse_scene(multisine("min_frequency_hz = 0.51\nmax_frequency_hz = 0.52"), "m.toml");
+    BOOST_ERROR("an empty band was accepted");
+  } catch (const io::SceneError& e) {
+    BOOST_TEST(e.key == "wavemaker.max_frequency_hz");
+    BOOST_TEST(e.line == 15);
+  }
+  BOOST_CHECK_THROW(io::parse_scene(multisine("min_frequency_hz = 0.9\nmax_frequency_hz = 0.5"), "m.toml"), io::SceneError);
+}
+
+BOOST_AUTO_TEST_CASE(overrides_address_arrays_of_tables) {
+  const std::string with_obstacle = good + "[[obstacle]]\nx_m = 1.0\nwidth_m = 0.5\nheight_m = 0.2\n";
+  const auto s = io::parse_scene(with_obstacle, "o.toml", {"obstacle[0].width_m=0.3", "gauge[0].x=1.5"});
+  BOOST_TEST_REQUIRE(s.obstacles.size() == 1u);
+  BOOST_TEST(s.obstacles[0].polygon[1].x == 1.3);
+  BOOST_TEST(s.gauges[0].x_m == 1.5);
+  BOOST_TEST(io::parse_scene(with_obstacle, "o.toml", {"obstacle=[]"}).obstacles.empty());  // the empty flume
+  BOOST_CHECK_THROW(io::parse_scene(with_obstacle, "o.toml", {"obstacle[1].width_m=0.3"}), io::SceneError);
+  BOOST_CHECK_THROW(io::parse_scene(with_obstacle, "o.toml", {"obstacle[x].width_m=0.3"}), io::SceneError);
+  // An inline table replaces a whole section.
+  const auto r = io::parse_scene(good, "o.toml", {"wavemaker={type=\"piston\", period_s=2.0, stroke_m=0.1}"});
+  BOOST_TEST(r.wavemaker.period_s == 2.0);
 }
 
 BOOST_AUTO_TEST_CASE(the_cli_writes_nothing_for_a_bad_scene) {

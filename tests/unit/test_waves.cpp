@@ -235,3 +235,66 @@ BOOST_AUTO_TEST_CASE(singular_spacing_is_refused) {
       waves::separate_reflection(s3.t, s3.eta, x3, T, depth, 0, 30, waves::ReflectionMethod::MansardFunke),
       std::invalid_argument);
 }
+
+// ---------------------------------------------------------------- broadband (multisine)
+BOOST_AUTO_TEST_CASE(multisine_components_are_odd_multiples_scaled_by_biesel) {
+  const double depth = 0.4, Tr = 20.0, H = 0.01;
+  const auto c = waves::piston_multisine(depth, Tr, 0.5, 1.2, H);
+  // Odd n with 0.5 <= n/20 <= 1.2: 11, 13, ..., 23.
+  BOOST_TEST_REQUIRE(c.size() == 7u);
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    const double n = c[j].frequency_hz * Tr;
+    BOOST_TEST(std::abs(n - (11.0 + 2.0 * j)) < 1e-12);
+    const double kh = waves::dispersion(depth, 1.0 / c[j].frequency_hz).kh;
+    BOOST_TEST(std::abs(c[j].stroke_m * waves::piston_height_over_stroke(kh) - H) < 1e-12);
+  }
+  // Schroeder phases keep the peak of the sum well below the sum of the amplitudes.
+  double peak = 0, sum = 0;
+  for (const auto& q : c) sum += 0.5 * q.stroke_m;
+  for (double t = 0; t < Tr; t += 0.005) {
+    double x = 0;
+    for (const auto& q : c) x += 0.5 * q.stroke_m * std::sin(2 * std::numbers::pi * q.frequency_hz * t + q.phase_rad);
+    peak = std::max(peak, std::abs(x));
+  }
+  BOOST_TEST(peak < 0.6 * sum, "peak " << peak << " of " << sum);
+  BOOST_CHECK_THROW(waves::piston_multisine(depth, Tr, 0.51, 0.52, H), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(spectral_separation_recovers_a_reflection_curve) {
+  // Incident multisine, reflected with a frequency-dependent Kr(f) and phase, a quadratic
+  // interaction term at an even bin (which must not leak), noise; three gauges.
+  const double depth = 0.4, Tr = 20.0, ai = 0.004;
+  const std::vector<double> x{1.0, 1.2, 1.5};
+  const std::vector<int> orders{11, 13, 15, 17, 19, 21, 23};
+  const auto kr_of = [](double f) { return 0.05 + 0.4 * std::sin(2.0 * f) * std::sin(2.0 * f); };
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.0005);
+  std::vector<double> t;
+  std::vector<std::vector<double>> eta(3);
+  for (int i = 0; i <= static_cast<int>(2 * Tr / 0.02); ++i) {
+    const double tt = 0.02 * i;
+    t.push_back(tt);
+    for (std::size_t p = 0; p < 3; ++p) {
+      double e = 0;
+      for (int n : orders) {
+        const double f = n / Tr, w = 2 * std::numbers::pi * f, k = waves::wavenumber(w, depth);
+        e += ai * std::cos(k * x[p] - w * tt + 0.3 * n) + kr_of(f) * ai * std::cos(-k * x[p] - w * tt + 1.1 * n);
+      }
+      const double w2 = 2 * std::numbers::pi * 24 / Tr;  // a bound harmonic between the components
+      e += 0.3 * ai * std::cos(w2 * tt) + noise(rng);
+      eta[p].push_back(e);
+    }
+  }
+  const auto r = waves::separate_reflection_spectrum(t, eta, x, Tr, orders, depth, 0, 2 * Tr);
+  BOOST_TEST_REQUIRE(r.size() == orders.size());
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    const double f = orders[j] / Tr;
+    BOOST_TEST(std::abs(r[j].period_s - 1.0 / f) < 1e-12);
+    BOOST_TEST(std::abs(r[j].Kr - kr_of(f)) < 0.02, "f " << f << ": Kr " << r[j].Kr << " for " << kr_of(f));
+    BOOST_TEST(std::abs(r[j].incident_amplitude - ai) < 0.05 * ai);
+  }
+  // The same record analysed as regular waves at one component's period over whole repeats
+  // gives the same Kr (the two methods agree where both apply).
+  const auto one = waves::separate_reflection(t, eta, x, Tr / 15, depth, 0, 2 * Tr, waves::ReflectionMethod::MansardFunke);
+  BOOST_TEST(std::abs(one.Kr - r[2].Kr) < 1e-9);
+}

@@ -1,0 +1,331 @@
+// The breakwater's flow (issue 6, thesis sec. III.2, Figs. 15 and 16), regular waves of
+// T = 20/11 s = 1.82 s (omega^2 h / g = 0.49) over the crest d/h = 0.5, B/h = 1:
+//   breakwater-surface:  elevation in front of (s3), over (crest) and behind (t1) the crest, with
+//                        linear theory's transmitted wave (Kt a_I, Mei & Black 1969), and the
+//                        harmonics the crest releases (harmonic analysis at every gauge), at
+//                        H/h1 = 0.1 (linear theory's range) and 0.3 (above it);
+//   breakwater-velocity: particles coloured by speed with velocity vectors near the crest at four
+//                        phases of the last period, and the same frames as VTU.
+#include <gnuplot-iostream.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "flume/flume.hpp"
+#include "io/outputs.hpp"
+#include "io/plots.hpp"
+#include "io/vtu_writer.hpp"
+#include "studies/breakwater.hpp"
+#include "waves/dispersion.hpp"
+#include "waves/harmonics.hpp"
+
+namespace studies {
+namespace {
+
+constexpr double kr_tol = 0.05, kt_tol = 0.10;  // issue 6, as in breakwater_studies.cpp
+constexpr int order = 11;                        // T = 20 s / 11
+constexpr double linear_h_over_h1 = 0.10, steep_h_over_h1 = 0.30;
+const Geometry crest{0.5, 1.0};
+constexpr int harmonics = 4;
+
+double elapsed_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct SurfaceRun {
+  std::string label;
+  const Resolution* res;
+  double h_over_h1;
+};
+
+struct GaugeHarmonics {
+  std::string gauge;
+  double x_m;
+  std::vector<double> a;  // harmonic amplitudes 1..4 [m]
+  double phase1;          // first harmonic's phase [rad]
+  double mean;
+};
+
+}  // namespace
+
+Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOptions& sweep) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<SurfaceRun> runs;
+  if (form == Form::quick) runs = {{"H/h1 = 0.1", &coarse_resolution, linear_h_over_h1}};
+  else {
+    runs = {{"H/h1 = 0.1", &production_resolution, linear_h_over_h1},
+            {"H/h1 = 0.1", &thesis_resolution, linear_h_over_h1},
+            {"H/h1 = 0.3", &production_resolution, steep_h_over_h1}};
+    if (form == Form::full) runs.push_back({"H/h1 = 0.1", &fine_resolution, linear_h_over_h1});
+  }
+  std::vector<Case> cases;
+  for (const auto& r : runs) cases.push_back(regular_case(crest, *r.res, order, r.h_over_h1 * crest.crest_depth_m()));
+  const auto res = run_sweep("studies/breakwater/base.toml", cases, sweep);
+
+  Verdict v;
+  v.study = "breakwater-surface";
+  v.form = form;
+  const double T = multisine_repeat_s / order;
+  const auto w = waves::dispersion(breakwater_depth_m, T);
+  std::vector<SpectralPoint> sep;
+  std::vector<std::vector<GaugeHarmonics>> harm(res.size());
+  io::AtomicTextFile hcsv(dir + "/harmonics.csv");
+  hcsv.out() << "run,resolution,gauge,x_m,mean_m,a1_m,a2_m,a3_m,a4_m,a1_over_incident,a2_over_a1,a3_over_a1,a4_over_a1\n";
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const auto& r = res[k];
+    v.particle_steps += r.particle_steps;
+    sep.push_back(analyse_regular(r, crest));
+    if (!r.run.health.ok) continue;
+    for (std::size_t gi = 2; gi < r.spec.gauges.size(); ++gi) {
+      const auto h = waves::harmonic_analysis(r.t, r.eta[gi], T, regular_window_from_s, r.t.back() + 1e-9, harmonics);
+      harm[k].push_back({r.spec.gauges[gi].name, r.spec.gauges[gi].x_m, h.amplitude, h.phase[0], h.mean});
+      const auto& g = harm[k].back();
+      hcsv.out() << '"' << runs[k].label << "\",\"" << runs[k].res->label << "\"," << g.gauge << "," << g.x_m << ","
+                 << g.mean << "," << g.a[0] << "," << g.a[1] << "," << g.a[2] << "," << g.a[3] << ","
+                 << g.a[0] / sep[k].incident_m << "," << g.a[1] / g.a[0] << "," << g.a[2] / g.a[0] << ","
+                 << g.a[3] / g.a[0] << "\n";
+    }
+  }
+  hcsv.commit();
+
+  // Metrics: the runs in linear theory's range.
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const auto& p = sep[k];
+    const std::string where = runs[k].label + ", " + runs[k].res->label;
+    if (!p.ok) {
+      v.metrics.push_back({"analysed: " + res[k].c.label, 0, p.why, 1, false, ""});
+      continue;
+    }
+    if (runs[k].h_over_h1 > 0.2 + 1e-9) continue;  // above linear theory's range: findings only
+    v.metrics.push_back({"|Kr - Kr_theory|, " + where, std::abs(p.Kr - p.Kr_theory),
+                         "Mei & Black (1969); issue 6: within 0.05", kr_tol, std::abs(p.Kr - p.Kr_theory) <= kr_tol, ""});
+    const double kt_err = std::abs(p.Kt / p.Kt_theory - 1.0);
+    v.metrics.push_back({"|transmitted first harmonic / (Kt a_I) - 1|, " + where, kt_err,
+                         "Mei & Black (1969); issue 6: within 10 % of Kt", kt_tol, kt_err <= kt_tol, ""});
+  }
+  // Findings: separation and harmonics per run.
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const auto& p = sep[k];
+    if (!p.ok || harm[k].size() < 3) continue;
+    std::ostringstream m;
+    m.precision(3);
+    m << runs[k].label << ", " << runs[k].res->label << ": incident amplitude " << p.incident_m << " m (H/h1 = "
+      << 2 * p.incident_m / crest.crest_depth_m() << "), Kr " << p.Kr << " (theory " << p.Kr_theory << "), Kt " << p.Kt
+      << " (theory " << p.Kt_theory << ")";
+    const GaugeHarmonics *over = nullptr, *lee = nullptr;
+    for (const auto& g : harm[k]) {
+      if (g.gauge == "crest") over = &g;
+      if (g.gauge == "t1") lee = &g;
+    }
+    if (over && lee) {
+      m << "; second and third harmonics over the crest " << 100 * over->a[1] / over->a[0] << " % and "
+        << 100 * over->a[2] / over->a[0] << " % of the first, behind it (t1) " << 100 * lee->a[1] / lee->a[0] << " % and "
+        << 100 * lee->a[2] / lee->a[0] << " %";
+      double lo = 1e9, hi = 0;
+      for (const auto& g : harm[k])
+        if (g.gauge[0] == 't') { lo = std::min(lo, g.a[1] / g.a[0]); hi = std::max(hi, g.a[1] / g.a[0]); }
+      m << " (the second harmonic's share varies from " << 100 * lo << " to " << 100 * hi
+        << " % over t1-t3: free and bound second harmonics travel at different speeds and beat)";
+    }
+    if (runs[k].h_over_h1 > 0.2) m << "; above linear theory's range (H/h1 > 0.2) the crest turns more of the wave into "
+                                      "higher harmonics, and the linear Kr and Kt no longer describe the first harmonic alone";
+    v.findings.push_back(m.str());
+  }
+
+  // Fig. 15: the last three periods at s3, crest and t1; linear theory's transmitted wave at t1.
+  {
+    io::AtomicTextFile csv(dir + "/surface.csv");
+    csv.out() << "run,resolution,t_s,eta_s3_m,eta_crest_m,eta_t1_m,eta_t1_linear_transmitted_m\n";
+    for (const char* ext : {"png", "pdf"}) {
+      Gnuplot gp;
+      gp << io::figure_output(dir + "/surface", ext, 1100, 1000);
+      gp << "set multiplot layout 3,1 title 'Free surface in front of, over and behind the crest d/h = 0.5, B/h = 1, "
+            "T = "
+         << T << " s (thesis Fig. 15)'\nset grid\nset key outside right top\nset ylabel '{/Symbol h} [m]'\n";
+      const std::vector<std::pair<std::string, std::string>> panels{
+          {"s3", "in front (s3, x = 1.5 m)"}, {"crest", "over the crest (x = 2.3 m)"}, {"t1", "behind (t1, x = 3.8 m)"}};
+      for (std::size_t pi = 0; pi < panels.size(); ++pi) {
+        if (pi + 1 == panels.size()) gp << "set xlabel 't [s]'\n";
+        gp << "set title '" << panels[pi].second << "'\nplot ";
+        std::vector<std::vector<std::pair<double, double>>> data;
+        bool first = true;
+        for (std::size_t k = 0; k < res.size(); ++k) {
+          if (!res[k].run.health.ok) continue;
+          std::size_t gi = 0;
+          for (std::size_t q = 0; q < res[k].spec.gauges.size(); ++q)
+            if (res[k].spec.gauges[q].name == panels[pi].first) gi = q;
+          std::vector<std::pair<double, double>> d;
+          for (std::size_t i = 0; i < res[k].t.size(); ++i)
+            if (res[k].t[i] >= res[k].t.back() - 3 * T) d.emplace_back(res[k].t[i], res[k].eta[gi][i]);
+          gp << (first ? "" : ", ") << "'-' with lines lw 1.5 title 'SPH, " << runs[k].label << ", " << runs[k].res->label << "'";
+          first = false;
+          data.push_back(d);
+          // Linear theory's transmitted wave: amplitude Kt a_I (a_I this run's incident amplitude),
+          // the phase of the run's own first harmonic at t1.
+          if (panels[pi].first == "t1" && sep[k].ok && k == 0) {
+            const GaugeHarmonics* lee = nullptr;
+            for (const auto& g : harm[k]) if (g.gauge == "t1") lee = &g;
+            if (lee) {
+              std::vector<std::pair<double, double>> lin;
+              for (const auto& [t, e] : d)
+                lin.emplace_back(t, lee->mean + sep[k].Kt_theory * sep[k].incident_m * std::cos(w.omega * t - lee->phase1));
+              gp << ", '-' with lines lw 2 dt 2 lc rgb 'black' title 'linear transmitted wave, K_t a_I (" << runs[k].label
+                 << ")'";
+              data.push_back(lin);
+            }
+          }
+        }
+        if (data.empty()) { gp << "NaN notitle"; }
+        gp << "\n";
+        for (const auto& d : data) gp.send1d(d);
+      }
+      gp << "unset multiplot\n";
+    }
+    for (std::size_t k = 0; k < res.size(); ++k) {
+      if (!res[k].run.health.ok || harm[k].size() < 3) continue;
+      const GaugeHarmonics* lee = nullptr;
+      for (const auto& g : harm[k]) if (g.gauge == "t1") lee = &g;
+      for (std::size_t i = 0; i < res[k].t.size(); ++i) {
+        const double t = res[k].t[i];
+        if (t < res[k].t.back() - 3 * T) continue;
+        csv.out() << '"' << runs[k].label << "\",\"" << runs[k].res->label << "\"," << t << "," << res[k].eta[2][i] << ","
+                  << res[k].eta[3][i] << "," << res[k].eta[4][i] << ","
+                  << (lee && sep[k].ok ? lee->mean + sep[k].Kt_theory * sep[k].incident_m * std::cos(w.omega * t - lee->phase1)
+                                       : NAN)
+                  << "\n";
+      }
+    }
+    csv.commit();
+  }
+  // The harmonics along the flume, relative to the incident amplitude.
+  for (const char* ext : {"png", "pdf"}) {
+    Gnuplot gp;
+    gp << io::figure_output(dir + "/harmonics", ext, 1100, 650);
+    gp << "set title 'Harmonic amplitudes along the flume, relative to the incident wave a_I (crest from 2.1 to 2.5 m)'\n"
+          "set xlabel 'x [m]'\nset ylabel 'a_n / a_I'\nset logscale y\nset yrange [0.003:2]\nset grid\nset key outside right\n"
+          "set style rect fc rgb '#dddddd' fs solid 0.5 noborder\nset object 1 rect from 2.1, graph 0 to 2.5, graph 1\nplot ";
+    std::vector<std::vector<std::pair<double, double>>> data;
+    bool first = true;
+    const int pts[] = {7, 5, 9, 11};
+    for (std::size_t k = 0; k < res.size(); ++k) {
+      if (harm[k].empty() || !sep[k].ok) continue;
+      for (int n = 0; n < harmonics; ++n) {
+        std::vector<std::pair<double, double>> d;
+        for (const auto& g : harm[k]) d.emplace_back(g.x_m, g.a[n] / sep[k].incident_m);
+        gp << (first ? "" : ", ") << "'-' with linespoints pt " << pts[n] << " lc " << k + 1 << " title 'n = " << n + 1 << ", "
+           << runs[k].label << ", " << runs[k].res->label << "'";
+        first = false;
+        data.push_back(d);
+      }
+    }
+    if (data.empty()) gp << "NaN notitle";
+    gp << "\n";
+    for (const auto& d : data) gp.send1d(d);
+  }
+
+  std::ostringstream tex;
+  tex.precision(3);
+  tex << "% generated by sphflume study breakwater-surface; do not edit\n\\clearpage\n\\section{Submerged breakwater: "
+         "free surface}\n\\label{sec:breakwater-surface}\nRegular waves of $T = " << T
+      << "$~s ($\\omega^2 h/g = " << w.omega * w.omega * breakwater_depth_m / 9.81
+      << "$) over the crest $d/h = 0.5$, $B/h = 1$ (0.2~m high, 0.4~m wide, from 2.1~m) in the breakwater flume, at "
+         "$H/h_1 = 0.1$ (linear theory's range) and $0.3$ (above it). Harmonics by least squares over the whole periods "
+         "from 20 to 30~s; Kr and Kt by Mansard \\& Funke at the seaward and lee gauges.\n"
+      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.9\\textwidth]{studies/breakwater-surface/surface.pdf}"
+         "\\caption{Thesis Fig.~15: elevation in front of, over and behind the crest; dashed, linear theory's transmitted "
+         "wave.}\\end{figure}\n"
+      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/breakwater-surface/harmonics.pdf}"
+         "\\caption{Harmonic amplitudes along the flume: the crest releases higher harmonics.}\\end{figure}\n"
+      << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrr}\\toprule\nrun & resolution & $K_r$ & $K_r^{th}$ & "
+         "$K_t$ & $K_t^{th}$ & wall time [s]\\\\\\midrule\n";
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    if (!sep[k].ok) continue;
+    tex << tex_escape(runs[k].label) << " & " << tex_escape(runs[k].res->label) << " & " << sep[k].Kr << " & "
+        << sep[k].Kr_theory << " & " << sep[k].Kt << " & " << sep[k].Kt_theory << " & " << res[k].run.wall_time_s << "\\\\\n";
+  }
+  tex << "\\bottomrule\\end{tabular}\\caption{Reflection and transmission of the regular waves.}\\end{table}\n"
+      << findings_tex(v.findings);
+  io::write_text_atomically(dir + "/section.tex", tex.str());
+  v.wall_time_s = elapsed_since(t0);
+  return v;
+}
+
+Verdict run_breakwater_velocity(const std::string& dir, Form form, const SweepOptions& sweep) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Resolution& res_used = form == Form::quick ? coarse_resolution : production_resolution;
+  const double T = multisine_repeat_s / order, H = linear_h_over_h1 * crest.crest_depth_m();
+  Case k = regular_case(crest, res_used, order, H);
+  k.label += ", frames";
+  k.frame_interval_s = T / 4;
+  std::filesystem::create_directories(dir + "/frames");
+  const double x0 = breakwater_face_m - 0.8, x1 = breakwater_face_m + crest.width_m() + 0.8;
+  std::vector<std::pair<double, std::string>> written;
+  std::vector<std::string> stems;
+  double max_speed = 0, max_speed_x = 0, max_speed_y = 0;
+  auto hook = [&](std::size_t, const flume::Flume& fl, int) {
+    const double t = fl.solver().time();
+    if (t < regular_duration_s - T - 1e-6 || t > regular_duration_s - 1e-6) return;
+    const int phase = static_cast<int>(stems.size());
+    const std::string name = "velocity_phase" + std::to_string(phase);
+    io::plot_snapshot(dir, fl, name, x1, x0);
+    stems.push_back(name);
+    io::write_vtu(dir + "/frames/" + name + ".vtu", fl.solver().fluid(), fl.solver().walls(), fl.solver().config().eos);
+    written.emplace_back(t, name + ".vtu");
+    const auto& f = fl.solver().fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (f.x[i] < x0 || f.x[i] > x1) continue;
+      const double s = std::hypot(f.vx[i], f.vy[i]);
+      if (s > max_speed) { max_speed = s; max_speed_x = f.x[i]; max_speed_y = f.y[i]; }
+    }
+  };
+  const auto res = run_sweep("studies/breakwater/base.toml", {k}, sweep, hook);
+  const auto& r = res.front();
+  io::write_pvd(dir + "/frames/velocity.pvd", written);
+
+  Verdict v;
+  v.study = "breakwater-velocity";
+  v.form = form;
+  v.particle_steps = r.particle_steps;
+  // Linear theory's orbital speed at the surface over the crest (depth h1, the incident amplitude
+  // H/2 times Green's shoaling factor (h/h1)^(1/4)); the fluid may not exceed twice it.
+  const double h1 = crest.crest_depth_m();
+  const auto w1 = waves::dispersion(h1, T);
+  const double a1 = 0.5 * H * std::pow(breakwater_depth_m / h1, 0.25);
+  const double u_crest = a1 * w1.omega / std::tanh(w1.kh), bound = 2 * u_crest;
+  v.metrics.push_back({"stable over the run", r.run.health.ok ? 1.0 : 0.0, "the run finishes (" + r.run.health.detail + ")", 1,
+                       r.run.health.ok, ""});
+  v.metrics.push_back({"frames written (four phases of the last period)", static_cast<double>(written.size()), "four frames",
+                       4, written.size() == 4, ""});
+  v.metrics.push_back({"fluid particles inside a wall (largest over the run)", static_cast<double>(r.run.max_wall_penetrations),
+                       "none", 0, r.run.max_wall_penetrations == 0, ""});
+  v.metrics.push_back({"largest fluid speed near the crest in the frames", max_speed,
+                       "twice linear theory's surface orbital speed over the crest", bound, max_speed <= bound, "m/s"});
+  std::ostringstream f;
+  f.precision(3);
+  f << "Largest speed near the crest " << max_speed << " m/s at x = " << max_speed_x << " m, y = " << max_speed_y
+    << " m (the crest spans " << breakwater_face_m << " to " << breakwater_face_m + crest.width_m() << " m, top at "
+    << crest.height_m() << " m); linear theory's surface orbital speed over the crest " << u_crest << " m/s; "
+    << written.size() << " VTU frames in frames/velocity.pvd";
+  v.findings.push_back(f.str());
+
+  std::ostringstream tex;
+  tex << "% generated by sphflume study breakwater-velocity; do not edit\n\\clearpage\n\\section{Submerged breakwater: "
+         "velocity field}\n\\label{sec:breakwater-velocity}\nRegular waves of $T = "
+      << T << "$~s, $H/h_1 = 0.1$, over the crest $d/h = 0.5$, $B/h = 1$, " << tex_escape(res_used.label)
+      << ": particles coloured by speed with velocity vectors (the fastest two spacings long) from 0.8~m in front of "
+         "the crest to 0.8~m behind it, at four phases of the last period (thesis Fig.~16). The same frames are written "
+         "as VTU (\\texttt{frames/velocity.pvd}).\n\\begin{figure}[htbp]\\centering\n";
+  for (std::size_t i = 0; i < stems.size(); ++i)
+    tex << "\\includegraphics[width=0.49\\textwidth]{studies/breakwater-velocity/" << stems[i] << ".pdf}"
+        << (i % 2 == 1 ? "\\\\\n" : "\\hfill\n");
+  tex << "\\caption{Thesis Fig.~16: velocity near the crest at phases 0, T/4, T/2, 3T/4 of the last period.}\\end{figure}\n"
+      << findings_tex(v.findings);
+  io::write_text_atomically(dir + "/section.tex", tex.str());
+  v.wall_time_s = elapsed_since(t0);
+  return v;
+}
+
+}  // namespace studies
