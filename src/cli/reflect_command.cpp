@@ -14,6 +14,8 @@ namespace {
 struct ReflectArgs {
   std::string csv, gauges, positions, method = "mansard-funke";
   double period = 0, depth = 0, from = -1e300, to = 1e300;
+  double repeat = 0;     // a multisine's repeat period: the spectral form
+  std::string band;      // its band "f_min,f_max" [Hz]
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -29,11 +31,17 @@ Action add_reflect_command(CLI::App& app) {
   CLI::App* r = app.add_subcommand(
       "reflect",
       "Separate incident and reflected regular waves in a gauges.csv: Goda & Suzuki (2 gauges) or Mansard & Funke "
-      "(3 gauges); JSON with Kr, incident_amplitude, reflected_amplitude, method");
+      "(3 gauges); JSON with Kr, incident_amplitude, reflected_amplitude, method. With --repeat and --band: a "
+      "multisine record, Mansard & Funke at each of its components (JSON array `components`)");
   r->add_option("gauges_csv", a->csv, "CSV with a header t,<gauge>,... (as `sphflume run` writes)")->required();
   r->add_option("--gauges", a->gauges, "Gauge columns, comma-separated")->required();
   r->add_option("--positions", a->positions, "Their x positions [m], comma-separated")->required();
-  r->add_option("--period", a->period, "Wave period T [s]")->required()->check(CLI::PositiveNumber);
+  auto* period = r->add_option("--period", a->period, "Wave period T [s] (regular waves)")->check(CLI::PositiveNumber);
+  auto* repeat = r->add_option("--repeat", a->repeat, "A multisine's repeat period [s] (its components: the odd multiples "
+                                                      "of 1/repeat in --band)")->check(CLI::PositiveNumber);
+  r->add_option("--band", a->band, "A multisine's band f_min,f_max [Hz]")->needs(repeat);
+  period->excludes(repeat);
+  repeat->needs(r->get_option("--band"));
   r->add_option("--depth", a->depth, "Water depth at the gauges [m]")->required()->check(CLI::PositiveNumber);
   r->add_option("--from", a->from, "Start of the analysis window [s] (default: the record's start)");
   r->add_option("--to", a->to, "End of the window [s] (default: the record's end); cut to whole periods");
@@ -52,6 +60,26 @@ Action add_reflect_command(CLI::App& app) {
         if (used != p.size()) throw std::invalid_argument("--positions: '" + p + "' is not a number");
       }
       const double from = std::max(a->from, time.front()), to = std::min(a->to, time.back());
+      if (a->repeat > 0) {
+        const auto band = split(a->band);
+        if (band.size() != 2) throw std::invalid_argument("--band: expected f_min,f_max");
+        const double f0 = std::stod(band[0]), f1 = std::stod(band[1]);
+        std::vector<int> orders;
+        for (int n = 1; n / a->repeat <= f1 + 1e-9; n += 2)
+          if (n / a->repeat >= f0 - 1e-9) orders.push_back(n);
+        if (orders.empty()) throw std::invalid_argument("--band holds no odd multiple of 1/repeat");
+        const auto res = waves::separate_reflection_spectrum(time, rec, x, a->repeat, orders, a->depth, from, to + 1e-9);
+        nlohmann::json comps = nlohmann::json::array();
+        for (const auto& c : res)
+          comps.push_back({{"frequency_hz", 1.0 / c.period_s}, {"Kr", c.Kr}, {"incident_amplitude", c.incident_amplitude},
+                           {"reflected_amplitude", c.reflected_amplitude}, {"reflected_phase", c.reflected_phase},
+                           {"residual", c.residual}, {"warnings", c.warnings}});
+        nlohmann::json j = {{"method", res.front().method}, {"window_s", {res.front().t_from, res.front().t_to}},
+                            {"components", comps}};
+        std::cout << j.dump(2) << "\n";
+        return exit_ok;
+      }
+      if (!(a->period > 0)) throw std::invalid_argument("give --period (regular waves) or --repeat and --band (a multisine)");
       const auto m = a->method == "goda" ? waves::ReflectionMethod::GodaSuzuki : waves::ReflectionMethod::MansardFunke;
       const auto res = waves::separate_reflection(time, rec, x, a->period, a->depth, from, to, m);
       nlohmann::json j = {{"Kr", res.Kr}, {"incident_amplitude", res.incident_amplitude},

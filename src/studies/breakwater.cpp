@@ -1,9 +1,10 @@
 // The breakwater family's runs and their analysis (issue 6, thesis sec. III.2); the studies
 // themselves are in breakwater_studies.cpp.
 //
-// Separation. Three gauges seaward of the crest (s1, s2, s3: 1.0, 1.2, 1.5 m) give the incident
-// and reflected waves by Mansard & Funke, three behind it (t1, t2, t3: 3.8, 4.0, 4.3 m) the
-// transmitted wave and what the absorber sends back. A broadband run is analysed by frequency
+// Separation. Three gauges seaward of the crest (s1, s2, s3: 1.0, 1.2, 1.5 m, the last 0.6 m from
+// the face) give the incident and reflected waves by Mansard & Funke, three behind it (t1, t2,
+// t3: 0.6, 0.8, 1.1 m behind the lee face, the mirror image) the transmitted wave and what the
+// absorber sends back. A broadband run is analysed by frequency
 // (waves::separate_reflection_spectrum) over whole repeats of its multisine; a regular run over
 // whole periods (waves::separate_reflection). Kr = a_R / a_I and Kt = a_T / a_I, with a_I the
 // incident amplitude at the seaward gauges, compared with Mei & Black's (1969) eigenfunction
@@ -46,6 +47,10 @@ std::string num(double v) {
 std::vector<std::string> geometry_sets(const Geometry& g) {
   return {"obstacle[0].height_m=" + num(g.height_m()), "obstacle[0].width_m=" + num(g.width_m()),
           "gauge[3].x=" + num(breakwater_face_m + 0.5 * g.width_m()),
+          // The lee gauges mirror the seaward ones: 0.6, 0.8 and 1.1 m behind the crest's lee face.
+          "gauge[4].x=" + num(breakwater_face_m + g.width_m() + 0.6),
+          "gauge[5].x=" + num(breakwater_face_m + g.width_m() + 0.8),
+          "gauge[6].x=" + num(breakwater_face_m + g.width_m() + 1.1),
           "scene.name=\"submerged breakwater, " + g.label() + "\""};
 }
 

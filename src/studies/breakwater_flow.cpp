@@ -146,7 +146,7 @@ Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOpt
             "T = "
          << T << " s (thesis Fig. 15)'\nset grid\nset key outside right top\nset ylabel '{/Symbol h} [m]'\n";
       const std::vector<std::pair<std::string, std::string>> panels{
-          {"s3", "in front (s3, x = 1.5 m)"}, {"crest", "over the crest (x = 2.3 m)"}, {"t1", "behind (t1, x = 3.8 m)"}};
+          {"s3", "in front (s3, x = 1.5 m)"}, {"crest", "over the crest (x = 2.3 m)"}, {"t1", "behind (t1, x = 3.1 m)"}};
       for (std::size_t pi = 0; pi < panels.size(); ++pi) {
         if (pi + 1 == panels.size()) gp << "set xlabel 't [s]'\n";
         gp << "set title '" << panels[pi].second << "'\nplot ";

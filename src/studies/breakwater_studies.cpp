@@ -135,11 +135,11 @@ void plot_curves(const std::string& stem, const std::string& title, const std::v
                  const std::vector<std::pair<std::size_t, SpectralPoint>>& regular, const std::string& regular_label) {
   for (const char* ext : {"png", "pdf"}) {
     Gnuplot gp;
-    gp << io::figure_output(stem, ext, 1100, 950);
+    gp << io::figure_output(stem, ext, 1300, 950);
     gp << "set multiplot layout 2,1 title '" << title << "'\nset grid\nset key outside right top\n"
        << "set xrange [0.2:2.8]\nset xlabel '{/Symbol w}^2 h / g'\n";
     for (int panel = 0; panel < 2; ++panel) {
-      gp << (panel == 0 ? "set ylabel 'K_r'\nset yrange [0:0.7]\n" : "set ylabel 'K_t'\nset yrange [0.6:1.05]\n");
+      gp << (panel == 0 ? "set ylabel 'K_r'\nset yrange [0:0.7]\n" : "set ylabel 'K_t'\nset yrange [0:1.1]\n");
       gp << "plot ";
       std::vector<std::vector<std::pair<double, double>>> data;
       bool first = true;
@@ -156,7 +156,7 @@ void plot_curves(const std::string& stem, const std::string& title, const std::v
           if (c.g.d_over_h != geometries[gi].d_over_h || c.g.B_over_h != geometries[gi].B_over_h) continue;
           const bool thesis = c.res == &thesis_resolution;
           gp << ", '-' with points pt " << (thesis ? 6 : (c.res == &fine_resolution ? 9 : 7)) << " ps 1.6 lc rgb '" << col
-             << "' title 'SPH broadband, " << c.res->label << "'";
+             << "' title 'SPH, " << c.res->label << "'";
           std::vector<std::pair<double, double>> pts;
           for (const auto& p : c.o.points)
             if (p.ok) pts.emplace_back(p.omega2h_over_g, panel == 0 ? p.Kr : p.Kt);
@@ -332,7 +332,7 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
     double decay = 0, decay_at = 0;
     for (const auto& p : empty.points)
       if (1.0 - p.Kt > decay) { decay = 1.0 - p.Kt; decay_at = p.frequency_hz; }
-    m << ". Between the seaward and the lee gauges (2.8 m) the empty flume's wave loses up to " << 100 * decay << " % (at "
+    m << ". Between the seaward and the lee gauges (2.1 m apart at their centres) the empty flume's wave loses up to " << 100 * decay << " % (at "
       << decay_at << " Hz): the scheme's own damping, which the measured Kt carries too";
     v.findings.push_back(m.str());
   }
@@ -418,7 +418,7 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
          "crest $h_1 = h - d$), seaward face 2.1~m from the paddle; a sponge over the last 4.5~m. The paddle runs a "
          "multisine (odd multiples of 1/20~s in 0.5--1.2~Hz, Schroeder phases, each component's stroke from Biesel for a "
          "height of $0.03\\,h_1$); Kr and Kt at each component by Mansard \\& Funke in the frequency domain, three gauges "
-         "seaward (1.0, 1.2, 1.5~m) and three behind (3.8, 4.0, 4.3~m), over the second 20~s repeat. Lines: linear "
+         "seaward (1.0, 1.2, 1.5~m) and three behind the crest, their mirror image (0.6, 0.8, 1.1~m behind the lee face), over the second 20~s repeat. Lines: linear "
          "potential theory (Mei \\& Black 1969 eigenfunction matching, the problem Ijima \\& Sasaki 1971 solved).\n"
       << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.9\\textwidth]{studies/" << cs.study
       << "/reflection.pdf}\\caption{" << tex_escape(cs.title) << ": Kr (top) and Kt (bottom).}\\end{figure}\n"

@@ -3,6 +3,7 @@
 // half a spacing outside the solid surface, the paddle following X(t) and a trajectory CSV.
 #define BOOST_TEST_MODULE flume_builder
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -95,6 +96,37 @@ BOOST_AUTO_TEST_CASE(piston_motion_and_trajectory) {
   BOOST_TEST(tm(5.0).dx == -0.01);
   BOOST_TEST(tm(5.0).vx == 0.0);
   fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(multisine_piston_motion) {
+  flume::WavemakerSpec s;
+  s.type = flume::WavemakerSpec::Type::Piston;
+  s.signal = flume::WavemakerSpec::Signal::Multisine;
+  s.repeat_s = 20.0;
+  s.ramp_s = 4.0;
+  s.components = {{20.0 / 11, 0.01, 0.3, 0.006}, {20.0 / 13, 0.008, -1.2, 0.006}};
+  const flume::PistonMotion m(s);
+  BOOST_TEST(m(0.0).dx == 0.0);
+  BOOST_TEST(m(0.0).vx == 0.0);
+  for (double t : {5.0, 9.1, 13.7}) {  // after the ramp: the sum of the components, repeating every 20 s
+    double x = 0, v = 0;
+    for (const auto& c : s.components) {
+      const double w = 2 * std::numbers::pi / c.period_s;
+      x += 0.5 * c.stroke_m * std::sin(w * t + c.phase_rad);
+      v += 0.5 * c.stroke_m * w * std::cos(w * t + c.phase_rad);
+    }
+    BOOST_TEST(std::abs(m(t).dx - x) < 1e-15);
+    BOOST_TEST(std::abs(m(t).vx - v) < 1e-14);
+    BOOST_TEST(std::abs(m(t + 20.0).dx - x) < 1e-12);
+  }
+  const double e = 1e-6;  // during the ramp too, velocity and acceleration are the derivatives
+  for (double t : {1.3, 3.1, 7.0}) {
+    BOOST_TEST(std::abs((m(t + e).dx - m(t - e).dx) / (2 * e) - m(t).vx) < 1e-8);
+    BOOST_TEST(std::abs((m(t + e).vx - m(t - e).vx) / (2 * e) - m(t).ax) < 1e-6);
+  }
+  double bound = m.max_speed_mps(), fastest = 0;
+  for (double t = 0; t < 40; t += 0.001) fastest = std::max(fastest, std::abs(m(t).vx));
+  BOOST_TEST(fastest <= bound);
 }
 
 BOOST_AUTO_TEST_CASE(dummy_particle_wall_layers) {
