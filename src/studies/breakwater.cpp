@@ -27,13 +27,13 @@ std::string Geometry::label() const {
 }
 
 const Resolution thesis_resolution{"thesis preset, 15 per depth",
-                                   {"scene.preset=\"thesis\"", "resolution.particles_per_depth=15"}};
+                                   {"scene.preset=\"thesis\"", "resolution.particles_per_depth=15"}, 15};
 const Resolution production_resolution{"modern preset, 15 per depth",
-                                       {"scene.preset=\"modern\"", "resolution.particles_per_depth=15"}};
+                                       {"scene.preset=\"modern\"", "resolution.particles_per_depth=15"}, 15};
 const Resolution coarse_resolution{"modern preset, 10 per depth",
-                                   {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"}};
+                                   {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"}, 10};
 const Resolution fine_resolution{"modern preset, 20 per depth",
-                                 {"scene.preset=\"modern\"", "resolution.particles_per_depth=20"}};
+                                 {"scene.preset=\"modern\"", "resolution.particles_per_depth=20"}, 20};
 
 namespace {
 

@@ -25,6 +25,7 @@ struct Geometry {
 struct Resolution {
   std::string label;
   std::vector<std::string> sets;
+  int particles_per_depth;
 };
 extern const Resolution thesis_resolution;     // thesis preset, 15 per depth (4,400 fluid particles: the thesis's "about 5,000")
 extern const Resolution production_resolution; // modern preset, 15 per depth

@@ -142,9 +142,11 @@ Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOpt
     for (const char* ext : {"png", "pdf"}) {
       Gnuplot gp;
       gp << io::figure_output(dir + "/surface", ext, 1100, 1000);
-      gp << "set multiplot layout 3,1 title 'Free surface in front of, over and behind the crest d/h = 0.5, B/h = 1, "
-            "T = "
-         << T << " s (thesis Fig. 15)'\nset grid\nset key outside right top\nset ylabel '{/Symbol h} [m]'\n";
+      std::ostringstream title;
+      title.precision(3);
+      title << "Free surface in front of, over and behind the crest d/h = 0.5, B/h = 1, T = " << T << " s (thesis Fig. 15)";
+      gp << "set multiplot layout 3,1 title '" << title.str() << "'\nset grid\nset key outside right top\n"
+         << "set ylabel '{/Symbol h} [m]'\n";
       const std::vector<std::pair<std::string, std::string>> panels{
           {"s3", "in front (s3, x = 1.5 m)"}, {"crest", "over the crest (x = 2.3 m)"}, {"t1", "behind (t1, x = 3.1 m)"}};
       for (std::size_t pi = 0; pi < panels.size(); ++pi) {
@@ -160,7 +162,8 @@ Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOpt
           std::vector<std::pair<double, double>> d;
           for (std::size_t i = 0; i < res[k].t.size(); ++i)
             if (res[k].t[i] >= res[k].t.back() - 3 * T) d.emplace_back(res[k].t[i], res[k].eta[gi][i]);
-          gp << (first ? "" : ", ") << "'-' with lines lw 1.5 title 'SPH, " << runs[k].label << ", " << runs[k].res->label << "'";
+          gp << (first ? "" : ", ") << "'-' with lines lw 1.5 lc " << k + 1 << " title 'SPH, " << runs[k].label << ", "
+             << runs[k].res->label << "'";
           first = false;
           data.push_back(d);
           // Linear theory's transmitted wave: amplitude Kt a_I (a_I this run's incident amplitude),
@@ -204,7 +207,7 @@ Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOpt
   for (const char* ext : {"png", "pdf"}) {
     Gnuplot gp;
     gp << io::figure_output(dir + "/harmonics", ext, 1100, 650);
-    gp << "set title 'Harmonic amplitudes along the flume, relative to the incident wave a_I (crest from 2.1 to 2.5 m)'\n"
+    gp << "set title 'Harmonic amplitudes a_n along the flume over the incident a_I (grey: the crest)'\n"
           "set xlabel 'x [m]'\nset ylabel 'a_n / a_I'\nset logscale y\nset yrange [0.003:2]\nset grid\nset key outside right\n"
           "set style rect fc rgb '#dddddd' fs solid 0.5 noborder\nset object 1 rect from 2.1, graph 0 to 2.5, graph 1\nplot ";
     std::vector<std::vector<std::pair<double, double>>> data;
