@@ -84,51 +84,25 @@ struct Curve {
   const Resolution* res;
   CurveOutcome o;
   const CaseResult* run;
-  std::vector<double> kt_corrected;  // Kt corrected for the flume's own damping (empty if unknown)
 };
-
-// Distance between the centres of the seaward and the lee gauge groups of a run [m].
-double group_distance(const CaseResult& r) {
-  double sea = 0, lee = 0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    sea += r.spec.gauges.at(seaward_gauges[i]).x_m / 3;
-    lee += r.spec.gauges.at(lee_gauges[i]).x_m / 3;
-  }
-  return lee - sea;
-}
-
-// The flume's own damping at each frequency, from the empty flume, where the wave reaching the
-// lee gauges is the incident one: kappa = -ln(a_T / a_I) / D. A crest's Kt corrected for it is
-// Kt exp(kappa D_crest), the same correction as the open-boundary studies' decay correction
-// (uniform exponential decay; over the crest the water is shallower, so it is approximate).
-void correct_for_damping(Curve& c, const CurveOutcome& empty, const CaseResult& empty_run) {
-  if (!c.o.ok || !empty.ok || empty.points.size() != c.o.points.size()) return;
-  const double d_empty = group_distance(empty_run), d = group_distance(*c.run);
-  for (std::size_t j = 0; j < c.o.points.size(); ++j) {
-    const double kappa = -std::log(empty.points[j].Kt) / d_empty;
-    c.kt_corrected.push_back(c.o.points[j].Kt * std::exp(kappa * d));
-  }
-}
 
 struct Errors {
   double kr = 0, kr_at = 0, kt = 0, kt_at = 0;  // largest |dKr| and |Kt/Kt_th - 1|, and where [Hz]
-  double kt_corr = NAN, kt_corr_at = 0;         // the same for Kt corrected for the flume's damping
+  double kt_within_tol_below_hz = 0;            // Kt is within its tolerance at every frequency up to this one
   double hm0_over_h1 = 0;                       // significant height of the incident multisine / h1
 };
 Errors errors_of(const Curve& c) {
   Errors e;
   double var = 0;
-  for (std::size_t j = 0; j < c.o.points.size(); ++j) {
-    const auto& p = c.o.points[j];
+  bool kt_held = true;  // every point so far, in increasing frequency, within the Kt tolerance
+  for (const auto& p : c.o.points) {
     if (!p.ok) continue;
     var += 0.5 * p.incident_m * p.incident_m;
     const double dk = std::abs(p.Kr - p.Kr_theory), dt = std::abs(p.Kt / p.Kt_theory - 1.0);
     if (dk > e.kr) { e.kr = dk; e.kr_at = p.frequency_hz; }
     if (dt > e.kt) { e.kt = dt; e.kt_at = p.frequency_hz; }
-    if (j < c.kt_corrected.size()) {
-      const double dc = std::abs(c.kt_corrected[j] / p.Kt_theory - 1.0);
-      if (!(dc <= e.kt_corr)) { e.kt_corr = dc; e.kt_corr_at = p.frequency_hz; }
-    }
+    kt_held = kt_held && dt <= kt_tol;
+    if (kt_held) e.kt_within_tol_below_hz = p.frequency_hz;
   }
   e.hm0_over_h1 = 4.0 * std::sqrt(var) / c.g.crest_depth_m();
   return e;
@@ -146,15 +120,15 @@ std::vector<const Resolution*> resolutions(Form form, bool thesis_too) {
 bool judged(const Resolution* r) { return r != &thesis_resolution; }  // the tolerances bind production and finer
 
 void write_points_csv(io::AtomicTextFile& csv, const std::string& geometry, const std::string& res,
-                      const std::string& method, const SpectralPoint& p, double kt_corrected = NAN) {
+                      const std::string& method, const SpectralPoint& p) {
   csv.out() << '"' << geometry << "\",\"" << res << "\"," << method << "," << p.frequency_hz << "," << p.omega2h_over_g
             << "," << p.kh << "," << (p.ok ? "ok" : "failed") << "," << p.Kr << "," << p.Kr_theory << "," << p.Kt << ","
             << p.Kt_theory << "," << p.Kr_lee << "," << p.incident_m << "," << p.reflected_m << "," << p.transmitted_m
-            << "," << p.residual_m << "," << kt_corrected << "\n";
+            << "," << p.residual_m << "\n";
 }
 const char* points_header =
     "geometry,resolution,method,frequency_hz,omega2h_over_g,kh,status,Kr,Kr_theory,Kt,Kt_theory,Kr_lee,"
-    "incident_m,reflected_m,transmitted_m,residual_m,Kt_damping_corrected\n";
+    "incident_m,reflected_m,transmitted_m,residual_m\n";
 
 const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
@@ -167,9 +141,13 @@ void plot_curves(const std::string& stem, const std::string& title, const std::v
     Gnuplot gp;
     gp << io::figure_output(stem, ext, 1300, 950);
     gp << "set multiplot layout 2,1 title '" << title << "'\nset grid\nset key outside right top\n"
-       << "set xrange [0.2:2.8]\nset xlabel '{/Symbol w}^2 h / g'\n";
+       << "set xrange [0.2:2.8]\nset xlabel '{/Symbol w}^2 h / g'\n"
+       << "set lmargin at screen 0.07\nset rmargin at screen 0.60\n";  // both panels' axes aligned
+    bool any_thesis = false;
+    for (const auto& c : curves) any_thesis = any_thesis || c.res == &thesis_resolution;
     for (int panel = 0; panel < 2; ++panel) {
-      gp << (panel == 0 ? "set ylabel 'K_r'\nset yrange [0:0.7]\n" : "set ylabel 'K_t'\nset yrange [0:1.1]\n");
+      gp << (panel == 0 ? "set ylabel 'K_r'\nset yrange [0:0.7]\n"
+                        : (any_thesis ? "set ylabel 'K_t'\nset yrange [0:1.15]\n" : "set ylabel 'K_t'\nset yrange [0.6:1.15]\n"));
       gp << "plot ";
       std::vector<std::vector<std::pair<double, double>>> data;
       bool first = true;
@@ -192,15 +170,6 @@ void plot_curves(const std::string& stem, const std::string& title, const std::v
             if (p.ok) pts.emplace_back(p.omega2h_over_g, panel == 0 ? p.Kr : p.Kt);
           if (pts.empty()) pts.emplace_back(NAN, NAN);
           data.push_back(pts);
-          if (panel == 1 && !thesis && !c.kt_corrected.empty()) {
-            gp << ", '-' with points pt 12 ps 1.6 lc rgb '" << col << "' title 'SPH, " << c.res->label
-               << ", damping-corrected'";
-            std::vector<std::pair<double, double>> cp;
-            for (std::size_t j = 0; j < c.o.points.size(); ++j)
-              if (c.o.points[j].ok) cp.emplace_back(c.o.points[j].omega2h_over_g, c.kt_corrected[j]);
-            if (cp.empty()) cp.emplace_back(NAN, NAN);
-            data.push_back(cp);
-          }
         }
       }
       if (!regular.empty()) {
@@ -270,8 +239,6 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
   for (std::size_t k = 0; k < empty_index; ++k)
     curves.push_back({who[k].first, who[k].second, analyse_broadband(res[k], &who[k].first), &res[k]});
   const CurveOutcome empty = analyse_broadband(res[empty_index], nullptr);
-  for (auto& c : curves)
-    if (c.res == judge_res) correct_for_damping(c, empty, res[empty_index]);  // the empty flume's resolution only
   std::vector<std::pair<std::size_t, SpectralPoint>> regular_points;
   if (regular)
     for (std::size_t k = regular_from; k < res.size(); ++k) regular_points.emplace_back(0, analyse_regular(res[k], cs.geometries.front()));
@@ -284,9 +251,7 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
     io::AtomicTextFile csv(dir + "/curves.csv");
     csv.out() << points_header;
     for (const auto& c : curves)
-      for (std::size_t j = 0; j < c.o.points.size(); ++j)
-        write_points_csv(csv, c.g.label(), c.res->label, "broadband", c.o.points[j],
-                         j < c.kt_corrected.size() ? c.kt_corrected[j] : NAN);
+      for (const auto& p : c.o.points) write_points_csv(csv, c.g.label(), c.res->label, "broadband", p);
     for (const auto& p : empty.points) write_points_csv(csv, "empty flume", judge_res->label, "broadband", p);
     for (const auto& [gi, p] : regular_points)
       write_points_csv(csv, cs.geometries.front().label(), production_resolution.label, "regular", p);
@@ -323,10 +288,6 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
     v.metrics.push_back({"largest |Kt / Kt_theory - 1| over 0.55-1.15 Hz, " + where, e.kt,
                          "Mei & Black (1969); issue 6: the transmitted first harmonic within 10 % of Kt", kt_tol,
                          e.kt <= kt_tol, ""});
-    if (std::isfinite(e.kt_corr))
-      v.metrics.push_back({"largest |Kt (corrected for the flume's damping) / Kt_theory - 1|, " + where, e.kt_corr,
-                           "the same, with the damping the empty flume measures between the gauge groups removed", kt_tol,
-                           e.kt_corr <= kt_tol, ""});
   }
   double empty_kr = 0, empty_kr_at = 0, absorber = 0, absorber_at = 0;
   if (empty.ok) {
@@ -374,9 +335,7 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
     m.precision(3);
     m << c.g.label() << ", " << c.res->label << ": Kr within " << e.kr << " of linear theory (largest at " << e.kr_at
       << " Hz), Kt within " << 100 * e.kt << " % (largest at " << e.kt_at << " Hz)";
-    if (std::isfinite(e.kt_corr))
-      m << ", within " << 100 * e.kt_corr << " % once the flume's own damping (measured in the empty flume) is removed "
-        << "(largest at " << e.kt_corr_at << " Hz)";
+    if (e.kt > kt_tol) m << "; Kt is within 10 % up to " << e.kt_within_tol_below_hz << " Hz";
     m << "; incident significant height " << e.hm0_over_h1 << " h1";
     if (!judged(c.res)) m << " (the thesis's resolution and scheme: reported, not judged)";
     v.findings.push_back(m.str());
@@ -486,17 +445,16 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
       << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.9\\textwidth]{studies/" << cs.study
       << "/reflection.pdf}\\caption{" << tex_escape(cs.title) << ": Kr (top) and Kt (bottom).}\\end{figure}\n"
       << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrr}\\toprule\n"
-         "crest & run & max $|\\Delta K_r|$ & max $|K_t/K_t^{th} - 1|$ & corrected & $H_{m0}/h_1$ & wall time [s]\\\\\\midrule\n";
+         "crest & run & max $|\\Delta K_r|$ & max $|K_t/K_t^{th} - 1|$ & $K_t$ within 10\\,\\% up to [Hz] & $H_{m0}/h_1$ & wall time [s]\\\\\\midrule\n";
   for (const auto& c : curves) {
     if (!c.o.ok) continue;
     const Errors e = errors_of(c);
     tex << tex_escape(c.g.label()) << " & " << tex_escape(c.res->label) << " & " << fixed(e.kr, 3) << " & "
-        << fixed(e.kt, 3) << " & " << (std::isfinite(e.kt_corr) ? fixed(e.kt_corr, 3) : std::string("-")) << " & "
+        << fixed(e.kt, 3) << " & " << fixed(e.kt_within_tol_below_hz, 2) << " & "
         << fixed(e.hm0_over_h1, 2) << " & " << fixed(c.run->run.wall_time_s, 0) << "\\\\\n";
   }
   tex << "\\bottomrule\\end{tabular}\\caption{Largest differences from linear theory over the band (tolerances 0.05 and "
-         "10\\,\\% at the production resolution); corrected: Kt with the flume's own damping between the gauge groups, "
-         "measured in the empty flume, removed.}\\end{table}\n";
+         "10\\,\\% at the production resolution).}\\end{table}\n";
   tex << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
   v.wall_time_s = elapsed_since(t0);

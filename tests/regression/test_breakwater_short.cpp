@@ -6,7 +6,7 @@
 //     issue's Kr tolerance (0.05; measured 0.04 at most);
 //   - the crest's Kr follows linear theory (Mei & Black 1969) within the 0.05 plus what
 //     the absorber returns through the crest at this resolution (at most 0.03, measured in the
-//     empty flume behind the crest): 0.08 (measured 0.062 at 0.55 Hz);
+//     empty flume behind the crest, 0.034 at most): 0.08 (measured 0.062 at 0.55 Hz);
 //   - a fixed crest creates no energy: Kr^2 + Kt^2 <= 1 + 0.05 at every frequency;
 //   - the crest reflects where theory says it does: Kr >= 0.15 at 0.55-0.75 Hz (theory 0.20-0.29).
 #define BOOST_TEST_MODULE breakwater_short
