@@ -5,7 +5,7 @@
 //   - the empty flume reflects nothing: its measured Kr, at every frequency, is at most the
 //     issue's Kr tolerance (0.05; measured 0.04 at most);
 //   - the crest's Kr follows linear theory (Mei & Black 1969) within the 0.05 plus what
-//     the absorber returns through the crest at this resolution (at most 0.03, measured in the
+//     the absorber returns through the crest at this resolution (about 0.03, measured in the
 //     empty flume behind the crest, 0.034 at most): 0.08 (measured 0.062 at 0.55 Hz);
 //   - a fixed crest creates no energy: Kr^2 + Kt^2 <= 1 + 0.05 at every frequency;
 //   - the crest reflects where theory says it does: Kr >= 0.15 at 0.55-0.75 Hz (theory 0.20-0.29).
