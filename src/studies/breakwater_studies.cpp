@@ -164,7 +164,8 @@ void plot_curves(const std::string& stem, const std::string& title, const std::v
           if (c.g.d_over_h != geometries[gi].d_over_h || c.g.B_over_h != geometries[gi].B_over_h) continue;
           const bool thesis = c.res == &thesis_resolution;
           gp << ", '-' with points pt " << (thesis ? 6 : (c.res == &fine_resolution ? 9 : 7)) << " ps 1.6 lc rgb '" << col
-             << "' title 'SPH, " << c.res->label << "'";
+             << "' title 'SPH, " << c.res->label << " (" << fixed(c.run->run.wall_time_s / std::max<std::size_t>(1, c.o.points.size()), 0)
+             << " s per frequency)'";
           std::vector<std::pair<double, double>> pts;
           for (const auto& p : c.o.points)
             if (p.ok) pts.emplace_back(p.omega2h_over_g, panel == 0 ? p.Kr : p.Kt);
@@ -335,7 +336,10 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
     m.precision(3);
     m << c.g.label() << ", " << c.res->label << ": Kr within " << e.kr << " of linear theory (largest at " << e.kr_at
       << " Hz), Kt within " << 100 * e.kt << " % (largest at " << e.kt_at << " Hz)";
-    if (e.kt > kt_tol) m << "; Kt is within 10 % up to " << e.kt_within_tol_below_hz << " Hz";
+    if (e.kt > kt_tol) {
+      if (e.kt_within_tol_below_hz > 0) m << "; Kt is within 10 % up to " << e.kt_within_tol_below_hz << " Hz";
+      else m << "; Kt is not within 10 % at any frequency";
+    }
     m << "; incident significant height " << e.hm0_over_h1 << " h1";
     if (!judged(c.res)) m << " (the thesis's resolution and scheme: reported, not judged)";
     v.findings.push_back(m.str());
@@ -374,7 +378,15 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
       const double nf = static_cast<double>(bb->o.points.size());
       m << "; cost: " << bb->run->run.wall_time_s / nf << " s of wall time per frequency broadband (" << nf
         << " frequencies from one " << bb->run->run.wall_time_s << " s run) against " << wall_regular / regular_points.size()
-        << " s per frequency with regular waves";
+        << " s per frequency with regular waves (wall times depend on how the runs shared the cores); in particle-steps, "
+           "which do not: "
+        << bb->run->particle_steps / nf << " per frequency broadband against "
+        << [&] {
+             double ps = 0;
+             for (std::size_t k = regular_from; k < res.size(); ++k) ps += res[k].particle_steps;
+             return ps / static_cast<double>(regular_points.size());
+           }()
+        << " regular";
     }
     v.findings.push_back(m.str());
   }
@@ -428,8 +440,11 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
     v.findings.push_back(m.str());
   }
 
+  double regular_wall = 0;
+  for (std::size_t k = regular_from; k < res.size(); ++k) regular_wall += res[k].run.wall_time_s;
   plot_curves(dir + "/reflection", cs.title, cs.geometries, theory, curves, regular_points,
-              "SPH regular waves, " + production_resolution.label);
+              "SPH regular waves, " + production_resolution.label + " (" +
+                  fixed(regular_wall / std::max<std::size_t>(1, regular_points.size()), 0) + " s per frequency)");
 
   // section.tex
   std::ostringstream tex;
@@ -443,17 +458,19 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
          "seaward (1.0, 1.2, 1.5~m) and three behind the crest, their mirror image (0.6, 0.8, 1.1~m behind the lee face), over the second 20~s repeat. Lines: linear "
          "potential theory (Mei \\& Black 1969 eigenfunction matching, the problem Ijima \\& Sasaki 1971 solved).\n"
       << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.9\\textwidth]{studies/" << cs.study
-      << "/reflection.pdf}\\caption{" << tex_escape(cs.title) << ": Kr (top) and Kt (bottom).}\\end{figure}\n"
-      << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrr}\\toprule\n"
+      << "/reflection.pdf}\\caption{" << tex_escape(cs.title)
+      << ": Kr (top) and Kt (bottom). The cost in the key is each run's wall time over the frequencies it measures "
+         "(runs two at a time on 2 cores).}\\end{figure}\n"
+      << "\\begin{table}[htbp]\\centering\\small\n\\resizebox{\\textwidth}{!}{\\begin{tabular}{llrrrrr}\\toprule\n"
          "crest & run & max $|\\Delta K_r|$ & max $|K_t/K_t^{th} - 1|$ & $K_t$ within 10\\,\\% up to [Hz] & $H_{m0}/h_1$ & wall time [s]\\\\\\midrule\n";
   for (const auto& c : curves) {
     if (!c.o.ok) continue;
     const Errors e = errors_of(c);
     tex << tex_escape(c.g.label()) << " & " << tex_escape(c.res->label) << " & " << fixed(e.kr, 3) << " & "
-        << fixed(e.kt, 3) << " & " << fixed(e.kt_within_tol_below_hz, 2) << " & "
+        << fixed(e.kt, 3) << " & " << (e.kt_within_tol_below_hz > 0 ? fixed(e.kt_within_tol_below_hz, 2) : std::string("-")) << " & "
         << fixed(e.hm0_over_h1, 2) << " & " << fixed(c.run->run.wall_time_s, 0) << "\\\\\n";
   }
-  tex << "\\bottomrule\\end{tabular}\\caption{Largest differences from linear theory over the band (tolerances 0.05 and "
+  tex << "\\bottomrule\\end{tabular}}\\caption{Largest differences from linear theory over the band (tolerances 0.05 and "
          "10\\,\\% at the production resolution).}\\end{table}\n";
   tex << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());

@@ -219,8 +219,15 @@ int write_verdict(const std::string& dir, const Verdict& v) {
 std::string tex_escape(const std::string& s) {
   std::string e;
   for (char ch : s) {
-    if (ch == '%' || ch == '&' || ch == '#' || ch == '_') e += '\\';
-    e += ch;
+    switch (ch) {
+      case '^': e += "\\textasciicircum{}"; break;
+      case '~': e += "\\textasciitilde{}"; break;
+      case '<': e += "\\textless{}"; break;
+      case '>': e += "\\textgreater{}"; break;
+      case '\\': e += "\\textbackslash{}"; break;
+      case '%': case '&': case '#': case '_': case '$': case '{': case '}': e += '\\'; e += ch; break;
+      default: e += ch;
+    }
   }
   return e;
 }

@@ -90,7 +90,8 @@ const std::map<std::string, StudyFn>& registry();
 // passes, 4 when some miss (the study ran; its verdict says what missed).
 int write_verdict(const std::string& out_dir, const Verdict& v);
 
-// LaTeX for the sections: text with % & # _ escaped, and the findings as an itemize list.
+// LaTeX for the sections: text with LaTeX's special characters escaped (% & # _ $ { } ^ ~ < > \), and the
+// findings as an itemize list.
 std::string tex_escape(const std::string& s);
 std::string findings_tex(const std::vector<std::string>& findings);
 
