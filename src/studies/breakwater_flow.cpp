@@ -25,9 +25,9 @@
 namespace studies {
 namespace {
 
-constexpr double kr_tol = 0.05, kt_tol = 0.10;  // issue 6, as in breakwater_studies.cpp
-constexpr int order = 11;                        // T = 20 s / 11
-constexpr double linear_h_over_h1 = 0.10, steep_h_over_h1 = 0.30;
+constexpr double kr_tol = breakwater_kr_tolerance, kt_tol = breakwater_kt_tolerance;
+constexpr int order = shared_regular_order;  // T = 20 s / 11
+constexpr double linear_h_over_h1 = regular_height_over_h1, steep_h_over_h1 = 0.30;
 const Geometry crest{0.5, 1.0};
 constexpr int harmonics = 4;
 

@@ -31,14 +31,9 @@
 namespace studies {
 namespace {
 
-// Tolerances (issue 6): at the production resolution, for H/h1 <= 0.2, |Kr - Kr_theory| <= 0.05
-// at every frequency measured and the transmitted first harmonic within 10 % of Kt.
-constexpr double kr_tol = 0.05, kt_tol = 0.10;
-// The regular waves of the method comparison and of the surface study: H/h1 = 0.1 (linear
-// theory's range), and H/h1 = 0.3 (above it) for the surface study.
-constexpr double regular_height_over_h1 = 0.10, steep_height_over_h1 = 0.30;
-const std::vector<int> comparison_orders{11, 15, 19};  // T = 1.82, 1.33, 1.05 s
-constexpr int surface_order = 11;                      // T = 1.82 s, omega^2 h / g = 0.49
+constexpr double kr_tol = breakwater_kr_tolerance, kt_tol = breakwater_kt_tolerance;
+// The method comparison's regular waves (H/h1 = 0.1): 0.55, 0.75, 0.95 Hz.
+const std::vector<int> comparison_orders{shared_regular_order, 15, 19};
 
 const Geometry narrow{0.5, 1.0}, wide{0.5, 2.0};
 
