@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "io/csv.hpp"
 #include "waves/reflection.hpp"
+#include "waves/wavemaker.hpp"
 
 namespace cli {
 
@@ -64,9 +65,7 @@ Action add_reflect_command(CLI::App& app) {
         const auto band = split(a->band);
         if (band.size() != 2) throw std::invalid_argument("--band: expected f_min,f_max");
         const double f0 = std::stod(band[0]), f1 = std::stod(band[1]);
-        std::vector<int> orders;
-        for (int n = 1; n / a->repeat <= f1 + 1e-9; n += 2)
-          if (n / a->repeat >= f0 - 1e-9) orders.push_back(n);
+        const std::vector<int> orders = waves::multisine_orders(a->repeat, f0, f1);
         if (orders.empty()) throw std::invalid_argument("--band holds no odd multiple of 1/repeat");
         const auto res = waves::separate_reflection_spectrum(time, rec, x, a->repeat, orders, a->depth, from, to + 1e-9);
         nlohmann::json comps = nlohmann::json::array();

@@ -2,6 +2,7 @@
 // (tests/regression/test_breakwater_short.cpp): the family of geometries in
 // studies/breakwater/base.toml, the runs (broadband, regular, empty flume) and their analysis.
 #pragma once
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct Geometry {
   double width_m() const { return B_over_h * breakwater_depth_m; }
   double crest_depth_m() const { return breakwater_depth_m - height_m(); }  // h1
   std::string label() const;  // "d/h = 0.5, B/h = 1"
+  bool operator==(const Geometry&) const = default;
 };
 
 // A scheme and resolution: its label and the --set overrides.
@@ -75,6 +77,10 @@ struct CurveOutcome {
 CurveOutcome analyse_broadband(const CaseResult& r, const Geometry* g);
 // A regular run: the same separation at its one period, over the whole periods of the window.
 SpectralPoint analyse_regular(const CaseResult& r, const Geometry& g);
+
+inline double elapsed_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 // Gauge indices in base.toml.
 constexpr std::size_t seaward_gauges[3] = {0, 1, 2}, crest_gauge = 3, lee_gauges[3] = {4, 5, 6};

@@ -31,10 +31,6 @@ constexpr double linear_h_over_h1 = regular_height_over_h1, steep_h_over_h1 = 0.
 const Geometry crest{0.5, 1.0};
 constexpr int harmonics = 4;
 
-double elapsed_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 struct SurfaceRun {
   std::string label;
   const Resolution* res;

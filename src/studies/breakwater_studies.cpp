@@ -37,10 +37,6 @@ const std::vector<int> comparison_orders{shared_regular_order, 15, 19};
 
 const Geometry narrow{0.5, 1.0}, wide{0.5, 2.0};
 
-double elapsed_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 std::string fixed(double v, int digits) {
   std::ostringstream s;
   s.setf(std::ios::fixed);
@@ -80,6 +76,12 @@ struct Curve {
   CurveOutcome o;
   const CaseResult* run;
 };
+
+const Curve* find_curve(const std::vector<Curve>& curves, const Geometry& g, const Resolution* r) {
+  for (const auto& c : curves)
+    if (c.res == r && c.g == g) return &c;
+  return nullptr;
+}
 
 struct Errors {
   double kr = 0, kr_at = 0, kt = 0, kt_at = 0;  // largest |dKr| and |Kt/Kt_th - 1|, and where [Hz]
@@ -156,7 +158,7 @@ void plot_curves(const std::string& stem, const std::string& title, const std::v
           th.emplace_back(theory[gi].x[i], panel == 0 ? theory[gi].Kr[i] : theory[gi].Kt[i]);
         data.push_back(th);
         for (const auto& c : curves) {
-          if (c.g.d_over_h != geometries[gi].d_over_h || c.g.B_over_h != geometries[gi].B_over_h) continue;
+          if (!(c.g == geometries[gi])) continue;
           const bool thesis = c.res == &thesis_resolution;
           gp << ", '-' with points pt " << (thesis ? 6 : (c.res == &fine_resolution ? 9 : 7)) << " ps 1.6 lc rgb '" << col
              << "' title 'SPH, " << c.res->label << " (" << fixed(c.run->run.wall_time_s / std::max<std::size_t>(1, c.o.points.size()), 0)
@@ -300,11 +302,7 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
   double regular_gap = 0;
   for (std::size_t i = 0; i < regular_points.size(); ++i) {
     const auto& p = regular_points[i].second;
-    const Curve* bb = nullptr;
-    for (const auto& c : curves)
-      if (c.res == &production_resolution && c.g.d_over_h == cs.geometries.front().d_over_h &&
-          c.g.B_over_h == cs.geometries.front().B_over_h)
-        bb = &c;
+    const Curve* bb = find_curve(curves, cs.geometries.front(), &production_resolution);
     if (!p.ok || !bb || !bb->o.ok) {
       v.metrics.push_back({"analysed: " + res[regular_from + i].c.label, 0, p.ok ? "no broadband run" : p.why, 1, false, ""});
       continue;
@@ -360,11 +358,7 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
   if (regular && !regular_points.empty()) {
     double wall_regular = 0;
     for (std::size_t k = regular_from; k < res.size(); ++k) wall_regular += res[k].run.wall_time_s;
-    const Curve* bb = nullptr;
-    for (const auto& c : curves)
-      if (c.res == &production_resolution && c.g.d_over_h == cs.geometries.front().d_over_h &&
-          c.g.B_over_h == cs.geometries.front().B_over_h)
-        bb = &c;
+    const Curve* bb = find_curve(curves, cs.geometries.front(), &production_resolution);
     std::ostringstream m;
     m.precision(3);
     m << "Regular waves (H/h1 = " << regular_height_over_h1 << ", one frequency per run, the thesis's method) and the "
@@ -416,7 +410,7 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
     std::vector<double> sph_max, sph_at;
     for (const auto& g : cs.geometries)
       for (const auto& c : curves)
-        if (c.res == judge_res && c.g.d_over_h == g.d_over_h && c.g.B_over_h == g.B_over_h && c.o.ok) {
+        if (c.res == judge_res && c.g == g && c.o.ok) {
           double mx = 0, at = NAN;
           for (const auto& p : c.o.points)
             if (p.ok && p.Kr > mx) { mx = p.Kr; at = p.frequency_hz; }

@@ -1,5 +1,6 @@
 #include "waves/wavemaker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -59,14 +60,19 @@ double stokes2_elevation(double a, double k, double h, double theta) {
 
 double ursell_number(double H, double L, double h) { return H * L * L / (h * h * h); }
 
+std::vector<int> multisine_orders(double repeat_s, double f_min, double f_max) {
+  const int n_lo = static_cast<int>(std::ceil(f_min * repeat_s - 1e-9)), n_hi = static_cast<int>(std::floor(f_max * repeat_s + 1e-9));
+  std::vector<int> orders;
+  for (int n = std::max(1, n_lo); n <= n_hi; ++n)
+    if (n % 2 == 1) orders.push_back(n);
+  return orders;
+}
+
 std::vector<MultisineComponent> piston_multisine(double h, double repeat_s, double f_min, double f_max,
                                                  double height_m, double g) {
   if (!(repeat_s > 0) || !(f_min > 0) || !(f_max >= f_min) || !(height_m > 0))
     throw std::invalid_argument("multisine: repeat_s, the band and the height must be positive");
-  const int n_lo = static_cast<int>(std::ceil(f_min * repeat_s - 1e-9)), n_hi = static_cast<int>(std::floor(f_max * repeat_s + 1e-9));
-  std::vector<int> orders;
-  for (int n = n_lo; n <= n_hi; ++n)
-    if (n % 2 == 1) orders.push_back(n);
+  const std::vector<int> orders = multisine_orders(repeat_s, f_min, f_max);
   if (orders.empty()) throw std::invalid_argument("multisine: no odd multiple of 1/repeat_s lies in the band");
   const double N = static_cast<double>(orders.size()), pi = 3.141592653589793;
   std::vector<MultisineComponent> out;

@@ -37,6 +37,8 @@ double ursell_number(double height_m, double wavelength_m, double depth_m);
 // every second-order sum or difference frequency then falls on an even multiple, between the
 // components, so quadratic interactions do not bias the components' amplitudes. The signal
 // repeats exactly every T_r: over a whole number of repeats the components are orthogonal.
+// The orders n (odd, n / repeat_s in [f_min, f_max]) of a multisine's components; empty if none.
+std::vector<int> multisine_orders(double repeat_s, double f_min_hz, double f_max_hz);
 struct MultisineComponent {
   double frequency_hz, stroke_m, phase_rad, height_m;
 };
