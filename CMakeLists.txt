@@ -21,6 +21,30 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+# `make fuzz`: only the scene reader, built with clang's libFuzzer, AddressSanitizer and
+# UndefinedBehaviorSanitizer, and toml++ compiled in (header-only) so it is instrumented too.
+option(SPHFLUME_FUZZ "Build only the scene-reader fuzz target (clang)" OFF)
+if(SPHFLUME_FUZZ)
+  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp src/io/scene.cpp src/waves/dispersion.cpp src/waves/wavemaker.cpp)
+  target_include_directories(fuzz_scene PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(fuzz_scene PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  # toml++ 3.3.0 asserts a parser invariant that "[" at the end of a line breaks, and then
+  # reports the syntax error properly; the GCC-built library the program links compiles the
+  # assert out, so the fuzz build does too (it would otherwise stop at that first input).
+  target_compile_definitions(fuzz_scene PRIVATE TOML_EXCEPTIONS=1 TOML_HEADER_ONLY=1)
+  target_compile_options(fuzz_scene PRIVATE -include ${CMAKE_SOURCE_DIR}/tests/fuzz/toml_no_assert.hpp)
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_scene PRIVATE GSL::gsl Eigen3::Eigen)
+  return()
+endif()
+
+# `make test-sanitize`: everything built with AddressSanitizer and UndefinedBehaviorSanitizer.
+option(SPHFLUME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SPHFLUME_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # What a run's results depend on, hashed into generated/solver_identity.hpp (the run cache's key).
 file(GLOB_RECURSE SPHFLUME_SOLVER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/sph/* ${CMAKE_SOURCE_DIR}/src/flume/* ${CMAKE_SOURCE_DIR}/src/waves/*
@@ -52,6 +76,7 @@ add_library(sphflume_core STATIC
   src/waves/reflection.cpp
   src/io/scene.cpp
   src/io/outputs.cpp
+  src/io/checkpoint.cpp
   src/io/vtu_writer.cpp
   src/io/plots.cpp
   src/io/csv.cpp
@@ -68,12 +93,15 @@ add_library(sphflume_core STATIC
   src/studies/breakwater.cpp
   src/studies/breakwater_studies.cpp
   src/studies/breakwater_flow.cpp
+  src/studies/stability.cpp
 )
 # GCC 12 reports -Wmaybe-uninitialized inside Eigen's AVX-512 packet code (a known false
 # positive of that compiler with -march=native); silence it for the files that use Eigen only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/waves/obstacle.cpp src/waves/harmonics.cpp src/waves/reflection.cpp src/io/scene.cpp
+  set_source_files_properties(src/waves/obstacle.cpp src/waves/harmonics.cpp src/waves/reflection.cpp
     PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+  # and -Wrestrict inside std::string's operator+ (GCC bug 105651), which scene.cpp's messages trip.
+  set_source_files_properties(src/io/scene.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-restrict")
 endif()
 target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl
@@ -92,28 +120,32 @@ add_executable(sphflume
 target_link_libraries(sphflume PRIVATE sphflume_core CLI11::CLI11)
 
 enable_testing()
-function(sphflume_test name)
+# Labels: unit, regression-short (seconds to a minute), regression (minutes), stability.
+function(sphflume_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE sphflume_core Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
     SPHFLUME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
+  set_tests_properties(${name} PROPERTIES LABELS ${label})
 endfunction()
-sphflume_test(test_kernels tests/unit/test_kernels.cpp)
-sphflume_test(test_neighbours tests/unit/test_neighbours.cpp)
-sphflume_test(test_eos tests/unit/test_eos.cpp)
-sphflume_test(test_waves tests/unit/test_waves.cpp)
-sphflume_test(test_effects tests/unit/test_effects.cpp)
-sphflume_test(test_flume_builder tests/unit/test_flume_builder.cpp)
-sphflume_test(test_integrators tests/unit/test_integrators.cpp)
-sphflume_test(test_gauges tests/unit/test_gauges.cpp)
-sphflume_test(test_scene_errors tests/unit/test_scene_errors.cpp)
-sphflume_test(test_run_cache tests/unit/test_run_cache.cpp)
-sphflume_test(test_still_tank tests/regression/test_still_tank.cpp)
-sphflume_test(test_piston_wave tests/regression/test_piston_wave.cpp)
-sphflume_test(test_determinism tests/regression/test_determinism.cpp)
-sphflume_test(test_wave_decay_short tests/regression/test_wave_decay_short.cpp)
-sphflume_test(test_open_boundary_short tests/regression/test_open_boundary_short.cpp)
-sphflume_test(test_validation_short tests/regression/test_validation_short.cpp)
-sphflume_test(test_breakwater_short tests/regression/test_breakwater_short.cpp)
-set_tests_properties(test_scene_errors PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")
+sphflume_test(test_kernels unit tests/unit/test_kernels.cpp)
+sphflume_test(test_neighbours unit tests/unit/test_neighbours.cpp)
+sphflume_test(test_eos unit tests/unit/test_eos.cpp)
+sphflume_test(test_waves unit tests/unit/test_waves.cpp)
+sphflume_test(test_effects unit tests/unit/test_effects.cpp)
+sphflume_test(test_flume_builder unit tests/unit/test_flume_builder.cpp)
+sphflume_test(test_integrators unit tests/unit/test_integrators.cpp)
+sphflume_test(test_gauges unit tests/unit/test_gauges.cpp)
+sphflume_test(test_scene_errors unit tests/unit/test_scene_errors.cpp)
+sphflume_test(test_run_cache unit tests/unit/test_run_cache.cpp)
+sphflume_test(test_still_tank regression-short tests/regression/test_still_tank.cpp)
+sphflume_test(test_piston_wave regression tests/regression/test_piston_wave.cpp)
+sphflume_test(test_determinism regression-short tests/regression/test_determinism.cpp)
+sphflume_test(test_wave_decay_short regression-short tests/regression/test_wave_decay_short.cpp)
+sphflume_test(test_open_boundary_short regression-short tests/regression/test_open_boundary_short.cpp)
+sphflume_test(test_validation_short regression-short tests/regression/test_validation_short.cpp)
+sphflume_test(test_breakwater_short regression-short tests/regression/test_breakwater_short.cpp)
+sphflume_test(test_restart stability tests/stability/test_restart.cpp)
+sphflume_test(test_blowup stability tests/stability/test_blowup.cpp)
+set_tests_properties(test_scene_errors test_restart test_blowup PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

@@ -7,17 +7,20 @@ SPHFLUME = $(BUILD)/sphflume
 # The studies `sphflume study --list` knows (src/studies/registry.cpp); their base scenes are under studies/.
 STUDIES  = wave-decay open-boundary-type open-boundary-spacing open-boundary-length validation profiles snapshots \
            smoothing-length particle-count accuracy-cost \
-           breakwater-surface breakwater-velocity reflection-frequency reflection-height reflection-width
+           breakwater-surface breakwater-velocity reflection-frequency reflection-height reflection-width \
+           stability
 # FULL=1: every study in its full form (adds the finest resolutions; hours).
 FORM     = $(if $(FULL),--full,)
 
-.PHONY: all deps build demo test bench report studies clean help $(addprefix study-,$(STUDIES))
+.PHONY: all deps build demo test test-sanitize fuzz bench report studies clean help $(addprefix study-,$(STUDIES))
 
 all: build
 
 help:
 	@echo "make demo      install, build, run scenes/demo.toml into $(OUT)/demo/ (figures included)"
 	@echo "make test      install, build, run every test (ctest)"
+	@echo "make test-sanitize  the unit, short regression and stability tests built with ASan + UBSan ($(BUILD)-sanitize/)"
+	@echo "make fuzz      fuzz the scene reader with libFuzzer for FUZZ_SECONDS (600); corpus in tests/fuzz/corpus"
 	@echo "make bench     throughput and effect costs; writes $(OUT)/bench/bench.json"
 	@echo "make report    build $(OUT)/report/report.pdf (installs TeX on first use)"
 	@echo "make studies   run every study (standard forms; FULL=1: full forms, hours); make study-<name> runs one:"
@@ -38,6 +41,29 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j 1
+
+# AddressSanitizer + UndefinedBehaviorSanitizer build of everything; runs the tests labelled
+# unit, regression-short and stability (test_piston_wave, the one long regression, is left out).
+SANITIZE_BUILD = $(BUILD)-sanitize
+test-sanitize: deps
+	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPHFLUME_SANITIZE=ON >/dev/null
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j 1 -L 'unit|regression-short|stability'
+
+# libFuzzer on the scene reader (clang, ASan + UBSan): new inputs that reach new code are
+# kept in tests/fuzz/corpus; a crash leaves its input in $(OUT)/fuzz/ and fails the target.
+FUZZ_SECONDS ?= 600
+FUZZ_BUILD = $(BUILD)-fuzz
+fuzz:
+	@tools/install-deps.sh fuzz
+	@cmake -S . -B $(FUZZ_BUILD) -DSPHFLUME_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	@mkdir -p $(OUT)/fuzz
+	@echo "fuzzing the scene reader for $(FUZZ_SECONDS) s (log: $(OUT)/fuzz/fuzz.log)"
+	@$(FUZZ_BUILD)/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -max_len=8192 -timeout=10 \
+	  -print_final_stats=1 -artifact_prefix=$(OUT)/fuzz/ tests/fuzz/corpus >$(OUT)/fuzz/fuzz.log 2>&1; rc=$$?; \
+	  grep -E "^#[0-9]+.*(DONE|pulse)|ERROR|SUMMARY|stat::number_of_executed_units|stat::peak_rss" $(OUT)/fuzz/fuzz.log | tail -n 6; exit $$rc
 
 bench: build
 	$(SPHFLUME) bench --json $(OUT)/bench/bench.json

@@ -11,6 +11,8 @@ constexpr int exit_ok = 0;
 constexpr int exit_error = 1;       // an unexpected failure (I/O, internal)
 constexpr int exit_bad_input = 2;   // bad scene or arguments: nothing was written
 constexpr int exit_unstable = 3;    // the run went unstable; summary.json says where and why
+// (4: a study ran and some metric missed its tolerance; see study_command.cpp)
+constexpr int exit_interrupted = 5; // stopped by SIGINT/SIGTERM after writing a checkpoint
 
 using Action = std::function<int()>;
 Action add_run_command(CLI::App& app);

@@ -1,12 +1,15 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "flume/simulation.hpp"
+#include "io/checkpoint.hpp"
 #include "io/outputs.hpp"
 #include "io/plots.hpp"
 #include "io/scene.hpp"
@@ -15,10 +18,24 @@ namespace cli {
 
 namespace {
 struct RunArgs {
-  std::string scene, out;
+  std::string scene, out, resume;
   std::vector<std::string> sets;
   int threads = 0;
   bool figures = true, frames = true, check = false;
+};
+}  // namespace
+
+namespace {
+volatile std::sig_atomic_t stop_requested = 0;
+extern "C" void request_stop(int) { stop_requested = 1; }
+
+// While a run is on, SIGINT and SIGTERM ask it to stop after a checkpoint; a second signal
+// while it writes is absorbed (the checkpoint is written once, whole).
+struct StopOnSignal {
+  using Handler = void (*)(int);
+  Handler old_int, old_term;
+  StopOnSignal() : old_int(std::signal(SIGINT, request_stop)), old_term(std::signal(SIGTERM, request_stop)) {}
+  ~StopOnSignal() { std::signal(SIGINT, old_int); std::signal(SIGTERM, old_term); }
 };
 }  // namespace
 
@@ -27,24 +44,31 @@ Action add_run_command(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Run a scene and write its outputs");
   run->footer(
       "DIR receives:\n"
-      "  summary.json  scene, status (\"ok\" or \"unstable\" with a failure record), effects,\n"
+      "  summary.json  scene, status (\"ok\"; \"unstable\" with a failure record {quantity, detail,\n"
+      "                step, time_s, particle, value}; \"interrupted\" with how to resume), effects,\n"
       "                particles {fluid, wall}, spacing_m, smoothing_length_m, sound_speed_mps\n"
       "                (and the rule that chose it), steps, simulated_time_s, wall_time_s,\n"
       "                particle_steps_per_s ((fluid + wall) x (steps + settling steps) / wall\n"
-      "                time), threads,\n"
-      "                max_density_deviation (max |rho/rho0 - 1|), wall_penetrations (fluid\n"
-      "                particles inside a wall, under the bed or behind the paddle), gauges\n"
+      "                time), threads, state_fingerprint (hash of the final state: equal means\n"
+      "                bit-identical), max_density_deviation (max |rho/rho0 - 1|), wall_penetrations\n"
+      "                (fluid particles inside a wall, under the bed or behind the paddle), gauges\n"
       "                [{name, x_m}], time_step statistics, wavemaker theory numbers\n"
       "  gauges.csv    t,<gauge>,...  free-surface elevation above still water [m]\n"
-      "  energy.csv    t,kinetic,potential,total  [J per metre of flume width]\n"
-      "  probes.csv    t,<probe>_u,<probe>_v  velocity [m/s] (if the scene has probes)\n"
+      "  energy.csv    t,kinetic,potential,total,elastic,max_speed  [J per metre of flume width, m/s]\n"
+      "  probes.csv    t,<probe>_u,<probe>_v,<probe>_p  velocity [m/s], pressure [Pa] (if the scene has probes)\n"
       "  frames/       frame_NNNNN.vtu and frames.pvd (open in ParaView): position, velocity,\n"
-      "                pressure, density, kind (0 fluid, 1 wall), every output.frame_interval_s\n"
+      "                pressure, density, kind (0 fluid, 1 wall), every output.frame_interval_s;\n"
+      "                last_good.vtu: the last state that passed the health check (unstable runs)\n"
+      "  checkpoint.bin  every output.checkpoint_interval_s and on SIGINT/SIGTERM; removed when\n"
+      "                the run completes. `sphflume run --resume DIR` continues bit for bit.\n"
       "  gauges.png/.pdf, snapshot.png/.pdf  figures (unless --no-figures)\n"
-      "A bad scene writes nothing. Progress goes to stderr: a bar with ETA on a terminal,\n"
-      "plain lines every 10 s otherwise.");
-  run->add_option("scene", args->scene, "Scene file (TOML)")->required();
-  run->add_option("--out", args->out, "Output directory")->required();
+      "Every file is written whole under a temporary name and renamed. A bad scene writes\n"
+      "nothing. Progress goes to stderr: a bar with ETA on a terminal, plain lines every 10 s\n"
+      "otherwise. Exit codes: 0 done, 1 unexpected error, 2 bad scene or arguments, 3 unstable\n"
+      "(summary.json says where and why), 5 interrupted (checkpoint written).");
+  run->add_option("scene", args->scene, "Scene file (TOML)");
+  run->add_option("--out", args->out, "Output directory");
+  run->add_option("--resume", args->resume, "Continue the stopped run in DIR from DIR/checkpoint.bin (same scene, overrides and options)");
   run->add_option("--set", args->sets, "Override a scene value: section.key=value (repeatable)");
   run->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_flag("!--no-figures", args->figures, "Do not draw gauges.png and snapshot.png");
@@ -53,8 +77,38 @@ Action add_run_command(CLI::App& app) {
   return [args]() -> int {
     flume::FlumeSpec spec;
     std::unique_ptr<flume::Flume> fl;
+    std::optional<io::Checkpoint> resume;
+    std::string scene_text;
+    if (!args->resume.empty()) {
+      if (!args->scene.empty() || !args->sets.empty() || !args->out.empty()) {
+        std::cerr << "sphflume: --resume DIR takes the scene, overrides and output directory from the checkpoint; "
+                     "give no scene, --set or --out with it\n";
+        return exit_bad_input;
+      }
+      try {
+        resume = io::read_checkpoint(args->resume + "/checkpoint.bin");
+        const auto& h = resume->header;
+        args->scene = h.at("scene_file").get<std::string>();
+        args->sets = h.at("overrides").get<std::vector<std::string>>();
+        args->figures = h.at("figures").get<bool>();
+        args->frames = h.at("frames").get<bool>();
+        scene_text = h.at("scene_text").get<std::string>();
+        args->out = args->resume;
+      } catch (const std::exception& e) {
+        std::cerr << "sphflume: cannot resume: " << e.what() << "\n";
+        return exit_bad_input;
+      }
+    } else if (args->scene.empty() || args->out.empty()) {
+      std::cerr << "sphflume run: give SCENE and --out DIR (or --resume DIR)\n";
+      return exit_bad_input;
+    }
     try {
-      spec = io::load_scene(args->scene, args->sets);
+      if (resume) {
+        spec = io::parse_scene(scene_text, args->scene, args->sets);
+      } else {
+        scene_text = io::read_scene_text(args->scene);
+        spec = io::parse_scene(scene_text, args->scene, args->sets);
+      }
       if (!args->frames) spec.output.frame_interval_s = 0;
       fl = std::make_unique<flume::Flume>(spec);
     } catch (const io::SceneError& e) {
@@ -73,15 +127,36 @@ Action add_run_command(CLI::App& app) {
     const int threads = args->threads > 0 ? args->threads : omp_get_max_threads();
     std::filesystem::create_directories(args->out);
     io::RunWriter writer(args->out, *fl, isatty(STDERR_FILENO));
+    writer.set_checkpoint_header({{"scene_file", args->scene}, {"scene_text", scene_text}, {"overrides", args->sets},
+                                  {"figures", args->figures}, {"frames", args->frames}});
+    flume::RunCursor cursor;
+    if (resume) {
+      try {
+        io::restore_checkpoint(*resume, *fl, cursor, writer);
+      } catch (const std::exception& e) {
+        std::cerr << "sphflume: cannot resume from " << writer.checkpoint_path() << ": " << e.what() << "\n";
+        return exit_bad_input;
+      }
+    }
     std::cerr << "sphflume: " << spec.name << ": " << fl->fluid_count() << " fluid + " << fl->wall_count()
               << " wall particles, dx = " << spec.spacing_m << " m, h = " << fl->smoothing_length()
-              << " m, c0 = " << fl->sound_speed() << " m/s, " << threads << " thread(s)\n";
-    const flume::RunResult result = flume::run(*fl, flume::schedule_of(spec), writer);
+              << " m, c0 = " << fl->sound_speed() << " m/s, " << threads << " thread(s)";
+    if (resume) std::cerr << ", resumed at t = " << fl->solver().time() << " s (step " << fl->solver().steps() << ")";
+    std::cerr << "\n";
+    flume::RunResult result;
+    {
+      StopOnSignal on_signal;
+      result = flume::run(*fl, flume::schedule_of(spec), writer, cursor, &stop_requested);
+    }
     writer.finish();
     auto summary = io::summary_json(*fl, result, threads);
+    if (result.interrupted) {
+      summary["status"] = "interrupted";
+      summary["resume"] = "sphflume run --resume " + args->out;
+    }
     if (spec.wavemaker.type == flume::WavemakerSpec::Type::Piston && !spec.gauges.empty())
       summary["wave_heights"] = io::wave_heights_json(spec, writer.gauge_t, writer.gauge_eta);
-    if (args->figures && !writer.gauge_t.empty()) {
+    if (args->figures && !writer.gauge_t.empty() && !result.interrupted) {
       try {
         if (!spec.gauges.empty()) io::plot_gauges(args->out, spec, writer.gauge_t, writer.gauge_eta);
         if (result.health.ok) io::plot_snapshot(args->out, *fl);
@@ -91,8 +166,17 @@ Action add_run_command(CLI::App& app) {
     }
     io::write_text_atomically(args->out + "/summary.tex", io::summary_tex(summary));
     io::write_text_atomically(args->out + "/summary.json", summary.dump(2) + "\n");
+    if (result.interrupted) {
+      std::cerr << "\nsphflume: interrupted at t = " << fl->solver().time() << " s (step " << fl->solver().steps()
+                << "); checkpoint written. Continue with: sphflume run --resume " << args->out << "\n";
+      return exit_interrupted;
+    }
+    std::error_code ignored;
+    std::filesystem::remove(writer.checkpoint_path(), ignored);  // the run is complete
     if (!result.health.ok) {
-      std::cerr << "sphflume: UNSTABLE (" << result.health.quantity << "): " << result.health.detail << "\n";
+      std::cerr << "sphflume: UNSTABLE (" << result.health.quantity << "): " << result.health.detail
+                << "; the last good state is in " << args->out << "/frames/last_good.vtu (t = "
+                << fl->solver().last_good_time() << " s)\n";
       return exit_unstable;
     }
     if (summary.contains("wave_heights"))

@@ -29,24 +29,28 @@ class Flume {
   double still_level() const { return spec_.depth_m; }
   double paddle_x(double t) const;         // face of the paddle's wall-particle line [m]
   // Fluid particles inside a wall, under the bed or behind the paddle or far wall.
-  long wall_penetrations() const;
+  long wall_penetrations() const { return count_outside(true); }
+  // Fluid particles behind the paddle or far wall or under the bed: water the tank has lost.
+  long fluid_outside_tank() const { return count_outside(false); }
   double max_fluid_speed() const;  // [m/s]
   std::size_t fluid_count() const { return solver_->fluid().size(); }
   std::size_t wall_count() const { return solver_->walls().size(); }
   int wall_layers() const { return wall_layers_; }
-  // Elevations at the gauges (above each gauge's zero) and velocities at the probes, now.
+  // Elevations at the gauges (above each gauge's zero) and velocity and pressure at the probes, now.
   std::vector<double> gauge_elevations() const;
   // Zeroes every gauge on the water as it is now, as a laboratory zeroes its gauges on the
   // still water before the paddle starts; run() does this after settling.
   void zero_gauges();
   const std::vector<double>& gauge_zeros() const { return gauge_zero_; }
-  std::vector<double> probe_velocities() const;  // u, v per probe
+  void set_gauge_zeros(std::vector<double> zeros) { gauge_zero_ = std::move(zeros); }  // a checkpoint's
+  std::vector<double> probe_readings() const;  // u [m/s], v [m/s], p [Pa] per probe
   // Energy per metre of flume width [J/m]: kinetic, potential (from y = 0) and the elastic
   // energy the weakly-compressible fluid stores by compression (Tait EOS).
   struct Energy { double kinetic, potential, elastic; double total() const { return kinetic + potential + elastic; } };
   Energy energy() const;
 
  private:
+  long count_outside(bool with_obstacles) const;
   FlumeSpec spec_;
   std::unique_ptr<PistonMotion> piston_;
   std::vector<std::vector<Point>> solid_lines_;  // obstacles' first wall-particle polygons

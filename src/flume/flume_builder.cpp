@@ -79,6 +79,28 @@ std::vector<Point> inset_polygon(std::vector<Point> p, double d) {
   return out;
 }
 
+// An open polyline running right to left (the bed from the far end back) moved by d to its
+// left-hand side, below the bed: each vertex along the mean of its segments' normals, scaled so
+// both offset segments stay d from the original (as inset_polygon does for solids).
+std::vector<Point> offset_below(const std::vector<Point>& line, double d) {
+  const std::size_t n = line.size();
+  if (n < 2) return line;
+  std::vector<double> nx(n - 1), ny(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double ex = line[k + 1].x - line[k].x, ey = line[k + 1].y - line[k].y, l = std::hypot(ex, ey);
+    nx[k] = -ey / l;  // left of the direction of travel: below, for a bed walked from right to left
+    ny[k] = ex / l;
+  }
+  std::vector<Point> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 < n ? k : n - 2;
+    const double dot = nx[a] * nx[b] + ny[a] * ny[b];
+    const double s = d / std::max(1.0 + dot, 1e-6);
+    out[k] = {line[k].x + s * (nx[a] + nx[b]), line[k].y + s * (ny[a] + ny[b])};
+  }
+  return out;
+}
+
 }  // namespace
 
 bool point_in_polygon(const std::vector<Point>& poly, double x, double y) {
@@ -130,12 +152,15 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   for (int k = 0; k < layers; ++k) {
     // Sampled from the far end back, so that the bed layers line up with the far wall's columns.
     const double off = 0.5 * dx + k * ws;
-    std::vector<Point> line, pts;
-    line.push_back({x_bed_end, interpolate_bed(spec_.bed, x_bed_end) - off});
+    std::vector<Point> surface, pts;
+    surface.push_back({x_bed_end, interpolate_bed(spec_.bed, x_bed_end)});
     for (auto p = spec_.bed.rbegin(); p != spec_.bed.rend(); ++p)
-      if (p->x > x_bed_start && p->x < x_bed_end) line.push_back({p->x, p->y - off});
-    line.push_back({x_bed_start, interpolate_bed(spec_.bed, x_bed_start) - off});
-    sample_polyline(line, ws, false, pts);
+      if (p->x > x_bed_start && p->x < x_bed_end) surface.push_back(*p);
+    surface.push_back({x_bed_start, interpolate_bed(spec_.bed, x_bed_start)});
+    // Offset along the bed's normal, not straight down: a steep slope or a step keeps its layers
+    // off = 0.5 dx + k ws behind its face (found by the stability suite's step, where vertical
+    // offsets put every layer of the face on one line and the water leaked through).
+    sample_polyline(offset_below(surface, off), ws, false, pts);
     for (const Point& p : pts) walls.add(p.x, p.y, 0);
     if (k == 0) bed_line = pts;
   }
@@ -218,8 +243,9 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   cfg.domain = {x_bed_start - 4 * h, ymin - 4 * h, x_bed_end + 4 * h,
                 std::max(top, d) + 2 * d + 4 * h};
 
-  // Water: a lattice filling [0, L] x [bed, d], staggered rows shifted by dx/2, kept where
-  // it is at least 0.75 dx from every wall particle and outside every obstacle.
+  // Water: a lattice filling [0, L] x [bed, d] (or the column's [x0, x1] x [bed, d]), staggered
+  // rows shifted by dx/2, kept where it is at least 0.75 dx from every wall particle and
+  // outside every obstacle.
   sph::NeighbourGrid wall_grid(cfg.domain.xmin, cfg.domain.ymin, cfg.domain.xmax, cfg.domain.ymax, dx);
   std::vector<std::uint32_t> perm;
   wall_grid.sort(walls.x.data(), walls.y.data(), walls.size(), perm);
@@ -234,7 +260,8 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   for (long j = 0; j < rows; ++j) {
     const double y = d - (j + 0.5) * dx;  // rows counted down from the surface
     const double shift = (staggered && (j % 2 == 1)) ? 0.5 * dx : 0.0;
-    const double x_first = 0.5 * dx + shift, x_last = L - 0.5 * dx - shift;
+    const double x0 = spec_.column_m ? spec_.column_m->first : 0.0, x1 = spec_.column_m ? spec_.column_m->second : L;
+    const double x_first = x0 + 0.5 * dx + shift, x_last = x1 - 0.5 * dx - shift;
     for (long i = 0;; ++i) {
       const double x = x_first + static_cast<double>(i) * dx;
       if (x > x_last + 1e-9 * dx) break;
@@ -271,7 +298,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   solver_ = std::make_unique<sph::Solver>(cfg, std::move(fluid), std::move(walls), std::move(motions));
 }
 
-long Flume::wall_penetrations() const {
+long Flume::count_outside(bool with_obstacles) const {
   const auto& f = solver_->fluid();
   const double dx = spec_.spacing_m;
   const double xl = paddle_x(solver_->time()), xr = spec_.length_m + 0.5 * dx;
@@ -279,7 +306,8 @@ long Flume::wall_penetrations() const {
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double x = f.x[i], y = f.y[i];
     bool in = x < xl || x > xr || y < bed_y(x) - 0.5 * dx;
-    for (const auto& s : solid_lines_) in = in || point_in_polygon(s, x, y);
+    if (with_obstacles)
+      for (const auto& s : solid_lines_) in = in || point_in_polygon(s, x, y);
     n += in;
   }
   return n;
@@ -309,12 +337,13 @@ void Flume::zero_gauges() {
   gauge_zero_ = gauge_elevations();
 }
 
-std::vector<double> Flume::probe_velocities() const {
+std::vector<double> Flume::probe_readings() const {
   std::vector<double> out;
   for (const ProbeSpec& p : spec_.probes) {
     const ProbeSample v = probe(solver_->fluid(), solver_->config().eos, spec_.kernel, smoothing_length(), p.x_m, p.y_m);
     out.push_back(v.u);
     out.push_back(v.v);
+    out.push_back(v.p);
   }
   return out;
 }

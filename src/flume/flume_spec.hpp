@@ -3,6 +3,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sph/solver.hpp"
@@ -70,6 +71,7 @@ struct OutputSpec {
   double gauge_interval_s = 0.02;
   double frame_interval_s = 1.0;
   double energy_interval_s = 0.1;
+  double checkpoint_interval_s = 0;  // simulated time between checkpoints (sphflume run --resume); 0: none
   std::vector<std::string> frame_fields{"position", "velocity", "pressure", "density", "kind"};
 };
 
@@ -83,6 +85,8 @@ struct FlumeSpec {
   double depth_m = 0;              // still-water depth over the flat bed
   double density_kgpm3 = 1000.0;
   std::string arrangement = "staggered";  // or "square"
+  // Water only over x in [first, second] (a dam break's column, depth_m high); default: the whole tank.
+  std::optional<std::pair<double, double>> column_m;
   // Resolution
   double spacing_m = 0;            // initial particle spacing dx = depth / rows
   double smoothing_ratio = 1.2;    // h / dx

@@ -10,7 +10,7 @@ namespace {
 // A periodic sampling clock on integer counts, so times do not drift: k * interval.
 struct Clock {
   double interval;
-  long k = 0;
+  long& k;
   bool active() const { return interval > 0; }
   double next() const { return active() ? k * interval : std::numeric_limits<double>::infinity(); }
 };
@@ -18,65 +18,90 @@ struct Clock {
 
 RunSchedule schedule_of(const FlumeSpec& spec) {
   return {spec.duration_s, spec.output.gauge_interval_s, spec.output.energy_interval_s,
-          spec.output.frame_interval_s, spec.settle_s, spec.settle_timescale_s};
+          spec.output.frame_interval_s, spec.settle_s, spec.settle_timescale_s,
+          spec.output.checkpoint_interval_s};
 }
 
-RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs) {
+RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCursor cur,
+              const volatile std::sig_atomic_t* stop) {
   using wall_clock = std::chrono::steady_clock;
   const auto start = wall_clock::now();
+  const double wall_before = cur.wall_time_s;
+  auto wall_s = [&] { return wall_before + std::chrono::duration<double>(wall_clock::now() - start).count(); };
   auto& solver = flume.solver();
   RunResult res;
-  Clock gauges{sched.gauge_interval_s}, energy{sched.energy_interval_s}, frames{sched.frame_interval_s};
-  int frame_index = 0;
+  Clock gauges{sched.gauge_interval_s, cur.gauge_k}, energy{sched.energy_interval_s, cur.energy_k},
+      frames{sched.frame_interval_s, cur.frame_k}, checkpoints{sched.checkpoint_interval_s, cur.checkpoint_k};
   const double T = sched.duration_s;
   const double eps = 1e-9 * std::max(1.0, T);
-  res.time_step.min_dt_s = std::numeric_limits<double>::infinity();
-  double dt_sum = 0;
   auto fire = [&](double t) {
     if (gauges.active() && t >= gauges.next() - eps) { obs.on_gauges(flume); ++gauges.k; }
     if (energy.active() && t >= energy.next() - eps) {
       obs.on_energy(flume);
-      res.max_wall_penetrations = std::max(res.max_wall_penetrations, flume.wall_penetrations());
-      res.max_speed_mps = std::max(res.max_speed_mps, flume.max_fluid_speed());
+      cur.max_wall_penetrations = std::max(cur.max_wall_penetrations, flume.wall_penetrations());
+      cur.max_speed_mps = std::max(cur.max_speed_mps, flume.max_fluid_speed());
       ++energy.k;
     }
-    if (frames.active() && t >= frames.next() - eps) { obs.on_frame(flume, frame_index++); ++frames.k; }
+    if (frames.active() && t >= frames.next() - eps) { obs.on_frame(flume, cur.frame_index++); ++frames.k; }
   };
-  if (sched.settle_s > 0) {
-    solver.settle(sched.settle_s, sched.settle_timescale_s);
-    res.settle_steps = solver.settle_steps();
-    if (solver.health().ok) flume.zero_gauges();
+  auto checkpoint = [&] {
+    cur.wall_time_s = wall_s();
+    obs.on_checkpoint(flume, cur);
+  };
+  if (!cur.settled) {
+    cur.min_dt_s = std::numeric_limits<double>::infinity();
+    if (sched.settle_s > 0) {
+      solver.settle(sched.settle_s, sched.settle_timescale_s);
+      if (solver.health().ok) flume.zero_gauges();
+    }
+    if (solver.health().ok) fire(solver.time());
+    cur.settled = true;
   }
-  if (solver.health().ok) fire(solver.time());
   double last_progress = 0;
   while (solver.health().ok && solver.time() < T - eps) {
     const double target = std::min({T, gauges.next(), energy.next(), frames.next()});
-    const double limit = target - solver.time();
-    const sph::Health& h = solver.step(limit);
+    const sph::Health& h = solver.step(target - solver.time());
     if (!h.ok) break;
     const sph::TimeStepInfo& dt = solver.last_time_step();
-    auto& s = res.time_step;
-    s.min_dt_s = std::min(s.min_dt_s, dt.dt);
-    s.max_dt_s = std::max(s.max_dt_s, dt.dt);
-    dt_sum += dt.dt;
-    if (dt.dt < std::min({dt.courant, dt.viscous, dt.force})) ++s.limited_by_output;
-    else if (dt.dt == dt.force) ++s.limited_by_force;
-    else if (dt.dt == dt.viscous) ++s.limited_by_viscous;
-    else ++s.limited_by_courant;
+    cur.min_dt_s = std::min(cur.min_dt_s, dt.dt);
+    cur.max_dt_s = std::max(cur.max_dt_s, dt.dt);
+    cur.dt_sum += dt.dt;
+    if (dt.dt < std::min({dt.courant, dt.viscous, dt.force})) ++cur.limited_by_output;
+    else if (dt.dt == dt.force) ++cur.limited_by_force;
+    else if (dt.dt == dt.viscous) ++cur.limited_by_viscous;
+    else ++cur.limited_by_courant;
     fire(solver.time());
-    const double wall = std::chrono::duration<double>(wall_clock::now() - start).count();
+    if (stop && *stop) {
+      checkpoint();
+      res.interrupted = true;
+      break;
+    }
+    if (checkpoints.active() && solver.time() >= checkpoints.next() - eps && solver.time() < T - eps) {
+      while (checkpoints.next() <= solver.time() + eps) ++checkpoints.k;
+      checkpoint();
+    }
+    const double wall = wall_s();
     if (wall - last_progress >= 0.5) {
       obs.on_progress(flume, solver.time() / T, wall);
       last_progress = wall;
     }
   }
+  if (!solver.health().ok) obs.on_failure(flume);
   res.health = solver.health();
   res.steps = solver.steps();
-  res.time_step.mean_dt_s = res.steps > 0 ? dt_sum / res.steps : 0;
-  res.max_wall_penetrations = std::max(res.max_wall_penetrations, flume.wall_penetrations());
+  res.settle_steps = solver.settle_steps();
+  auto& s = res.time_step;
+  s.min_dt_s = res.steps > 0 ? cur.min_dt_s : 0;
+  s.max_dt_s = cur.max_dt_s;
+  s.mean_dt_s = res.steps > 0 ? cur.dt_sum / res.steps : 0;
+  s.limited_by_courant = cur.limited_by_courant;
+  s.limited_by_viscous = cur.limited_by_viscous;
+  s.limited_by_force = cur.limited_by_force;
+  s.limited_by_output = cur.limited_by_output;
+  res.max_wall_penetrations = std::max(cur.max_wall_penetrations, flume.wall_penetrations());
   res.final_max_speed_mps = flume.max_fluid_speed();
-  res.max_speed_mps = std::max(res.max_speed_mps, res.final_max_speed_mps);
-  res.wall_time_s = std::chrono::duration<double>(wall_clock::now() - start).count();
+  res.max_speed_mps = std::max(cur.max_speed_mps, res.final_max_speed_mps);
+  res.wall_time_s = wall_s();
   obs.on_progress(flume, solver.time() / T, res.wall_time_s);
   return res;
 }

@@ -1,7 +1,10 @@
 // The one run loop: steps the solver to the end time, landing exactly on the sampling
 // times of gauges, energy and frames, and hands each sample to an observer (the CLI writes
-// files, tests keep numbers in memory). A failed health check stops the loop.
+// files, tests keep numbers in memory). A failed health check stops the loop; so does a stop
+// request (SIGINT/SIGTERM in the CLI), after a checkpoint. Checkpoints do not change the
+// steps: a run with them, without them, or resumed from one takes the same steps.
 #pragma once
+#include <csignal>
 #include <string>
 
 #include "flume/flume.hpp"
@@ -15,8 +18,29 @@ struct RunSchedule {
   double frame_interval_s = 0;  // 0: no frames
   double settle_s = 0;          // damped settling before t = 0 (Solver::settle)
   double settle_timescale_s = 0.05;
+  double checkpoint_interval_s = 0;  // simulated time between checkpoints; 0: none
 };
 RunSchedule schedule_of(const FlumeSpec& spec);
+
+struct TimeStepStats {
+  double min_dt_s = 0, max_dt_s = 0, mean_dt_s = 0;
+  long limited_by_courant = 0, limited_by_viscous = 0, limited_by_force = 0, limited_by_output = 0;
+};
+
+// Where a run stands between two steps: the sampling clocks and the statistics so far. A
+// checkpoint stores it beside the solver's state, so a resumed run samples at the same times
+// and reports the same statistics as one that was never stopped.
+struct RunCursor {
+  bool settled = false;        // settling done and the t = 0 samples taken
+  long gauge_k = 0, energy_k = 0, frame_k = 0, checkpoint_k = 1;
+  int frame_index = 0;
+  double dt_sum = 0;
+  double min_dt_s = 0, max_dt_s = 0;
+  long limited_by_courant = 0, limited_by_viscous = 0, limited_by_force = 0, limited_by_output = 0;
+  long max_wall_penetrations = 0;
+  double max_speed_mps = 0;
+  double wall_time_s = 0;      // spent before the current process (resumed runs)
+};
 
 class RunObserver {
  public:
@@ -25,15 +49,15 @@ class RunObserver {
   virtual void on_energy(const Flume&) {}
   virtual void on_frame(const Flume&, int /*index*/) {}
   virtual void on_progress(const Flume&, double /*fraction*/, double /*wall_s*/) {}
-};
-
-struct TimeStepStats {
-  double min_dt_s = 0, max_dt_s = 0, mean_dt_s = 0;
-  long limited_by_courant = 0, limited_by_viscous = 0, limited_by_force = 0, limited_by_output = 0;
+  // A checkpoint is due (by the schedule, or because a stop was requested).
+  virtual void on_checkpoint(const Flume&, const RunCursor&) {}
+  // The health check failed; the solver still holds the last good fluid state.
+  virtual void on_failure(const Flume&) {}
 };
 
 struct RunResult {
   sph::Health health;
+  bool interrupted = false;   // stopped on request, after a checkpoint
   double wall_time_s = 0;
   long steps = 0;
   long settle_steps = 0;
@@ -43,6 +67,10 @@ struct RunResult {
   TimeStepStats time_step;
 };
 
-RunResult run(Flume& flume, const RunSchedule& schedule, RunObserver& observer);
+// cursor: where to start (a default cursor starts from the beginning, with settling; a
+// checkpoint's cursor continues it). stop: polled after every step; non-zero stops the run
+// after a checkpoint.
+RunResult run(Flume& flume, const RunSchedule& schedule, RunObserver& observer, RunCursor cursor = {},
+              const volatile std::sig_atomic_t* stop = nullptr);
 
 }  // namespace flume

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -11,6 +12,8 @@
 #include <stdexcept>
 
 #include "flume/wave_heights.hpp"
+#include "io/checkpoint.hpp"
+#include "sph/binary_io.hpp"
 #include "io/vtu_writer.hpp"
 #include "waves/dispersion.hpp"
 #include "waves/wavemaker.hpp"
@@ -35,50 +38,46 @@ void write_text_atomically(const std::string& path, const std::string& text) {
 }
 
 RunWriter::RunWriter(const std::string& dir, const flume::Flume& flume, bool progress_bar)
-    : dir_(dir), progress_bar_(progress_bar), gauges_(dir + "/gauges.csv"), energy_(dir + "/energy.csv") {
+    : dir_(dir), progress_bar_(progress_bar) {
   const auto& spec = flume.spec();
-  gauges_.out() << "t";
-  for (const auto& g : spec.gauges) gauges_.out() << "," << g.name;
-  gauges_.out() << "\n";
+  for (const auto& g : spec.gauges) gauge_names_.push_back(g.name);
+  for (const auto& p : spec.probes) probe_names_.push_back(p.name);
   gauge_eta.resize(spec.gauges.size());
-  energy_.out() << "t,kinetic,potential,total,elastic,max_speed\n";
-  if (!spec.probes.empty()) {
-    probes_ = std::make_unique<AtomicTextFile>(dir + "/probes.csv");
-    probes_->out() << "t";
-    for (const auto& p : spec.probes) probes_->out() << "," << p.name << "_u," << p.name << "_v";
-    probes_->out() << "\n";
-  }
   if (spec.output.frame_interval_s > 0) std::filesystem::create_directories(dir + "/frames");
 }
 
 void RunWriter::on_gauges(const flume::Flume& f) {
   const double t = f.solver().time();
   const auto eta = f.gauge_elevations();
-  gauges_.out() << t;
-  for (std::size_t k = 0; k < eta.size(); ++k) {
-    gauges_.out() << "," << eta[k];
-    gauge_eta[k].push_back(eta[k]);
-  }
-  gauges_.out() << "\n";
+  for (std::size_t k = 0; k < eta.size(); ++k) gauge_eta[k].push_back(eta[k]);
   gauge_t.push_back(t);
-  if (probes_) {
-    probes_->out() << t;
-    for (double v : f.probe_velocities()) probes_->out() << "," << v;
-    probes_->out() << "\n";
+  if (!probe_names_.empty()) {
+    probe_rows_.push_back(t);
+    for (double v : f.probe_readings()) probe_rows_.push_back(v);
   }
 }
 
 void RunWriter::on_energy(const flume::Flume& f) {
   const auto e = f.energy();
-  energy_.out() << f.solver().time() << "," << e.kinetic << "," << e.potential << "," << e.total() << ","
-                << e.elastic << "," << f.max_fluid_speed() << "\n";
+  for (double v : {f.solver().time(), e.kinetic, e.potential, e.total(), e.elastic, f.max_fluid_speed()})
+    energy_rows_.push_back(v);
 }
 
-void RunWriter::on_frame(const flume::Flume& f, int index) {
+namespace {
+std::string frame_name(int index) {
   std::ostringstream name;
   name << "frame_" << std::setw(5) << std::setfill('0') << index << ".vtu";
-  write_vtu(dir_ + "/frames/" + name.str(), f.solver().fluid(), f.solver().walls(), f.solver().config().eos);
-  frames_.emplace_back(f.solver().time(), name.str());
+  return name.str();
+}
+}  // namespace
+
+void RunWriter::on_frame(const flume::Flume& f, int index) {
+  write_vtu(dir_ + "/frames/" + frame_name(index), f.solver().fluid(), f.solver().walls(), f.solver().config().eos);
+  frame_times_.push_back(f.solver().time());
+  frame_indices_.push_back(index);
+  std::vector<std::pair<double, std::string>> frames;
+  for (std::size_t k = 0; k < frame_times_.size(); ++k) frames.emplace_back(frame_times_[k], frame_name(frame_indices_[k]));
+  write_pvd(dir_ + "/frames/frames.pvd", frames);
 }
 
 void RunWriter::on_progress(const flume::Flume& f, double fraction, double wall_s) {
@@ -97,11 +96,97 @@ void RunWriter::on_progress(const flume::Flume& f, double fraction, double wall_
   }
 }
 
-void RunWriter::finish() {
-  gauges_.commit();
-  energy_.commit();
-  if (probes_) probes_->commit();
-  if (!frames_.empty()) write_pvd(dir_ + "/frames/frames.pvd", frames_);
+void RunWriter::write_tables() const {
+  {
+    AtomicTextFile g(dir_ + "/gauges.csv");
+    g.out() << "t";
+    for (const auto& n : gauge_names_) g.out() << "," << n;
+    g.out() << "\n";
+    for (std::size_t r = 0; r < gauge_t.size(); ++r) {
+      g.out() << gauge_t[r];
+      for (const auto& eta : gauge_eta) g.out() << "," << eta[r];
+      g.out() << "\n";
+    }
+    g.commit();
+  }
+  {
+    AtomicTextFile e(dir_ + "/energy.csv");
+    e.out() << "t,kinetic,potential,total,elastic,max_speed\n";
+    for (std::size_t r = 0; r + 6 <= energy_rows_.size(); r += 6)
+      e.out() << energy_rows_[r] << "," << energy_rows_[r + 1] << "," << energy_rows_[r + 2] << ","
+              << energy_rows_[r + 3] << "," << energy_rows_[r + 4] << "," << energy_rows_[r + 5] << "\n";
+    e.commit();
+  }
+  if (!probe_names_.empty()) {
+    AtomicTextFile p(dir_ + "/probes.csv");
+    p.out() << "t";
+    for (const auto& n : probe_names_) p.out() << "," << n << "_u," << n << "_v," << n << "_p";
+    p.out() << "\n";
+    const std::size_t width = 1 + 3 * probe_names_.size();
+    for (std::size_t r = 0; r + width <= probe_rows_.size(); r += width) {
+      for (std::size_t c = 0; c < width; ++c) p.out() << (c ? "," : "") << probe_rows_[r + c];
+      p.out() << "\n";
+    }
+    p.commit();
+  }
+}
+
+void RunWriter::finish() { write_tables(); }
+
+void RunWriter::on_checkpoint(const flume::Flume& f, const flume::RunCursor& cursor) {
+  nlohmann::json header = header_;
+  header["time_s"] = f.solver().time();
+  header["step"] = f.solver().steps();
+  write_checkpoint(checkpoint_path(), header, f, cursor, *this);
+  write_tables();
+}
+
+void RunWriter::on_failure(const flume::Flume& f) {
+  if (f.solver().last_good_fluid().size() == 0) return;  // it failed before its first step
+  std::filesystem::create_directories(dir_ + "/frames");
+  write_vtu(dir_ + "/frames/last_good.vtu", f.solver().last_good_fluid(), f.solver().walls(), f.solver().config().eos);
+}
+
+void RunWriter::save(std::ostream& out) const {
+  using sph::binary::put;
+  put(out, gauge_t);
+  for (const auto& eta : gauge_eta) put(out, eta);
+  put(out, energy_rows_);
+  put(out, probe_rows_);
+  put(out, frame_times_);
+  put(out, frame_indices_);
+}
+
+void RunWriter::load(std::istream& in) {
+  using sph::binary::get;
+  constexpr std::uint64_t max_rows = 1ull << 32;
+  get(in, gauge_t, max_rows);
+  for (auto& eta : gauge_eta) {
+    get(in, eta, max_rows);
+    if (eta.size() != gauge_t.size()) throw std::runtime_error("checkpoint is corrupt (gauge series of unequal length)");
+  }
+  get(in, energy_rows_, max_rows);
+  get(in, probe_rows_, max_rows);
+  get(in, frame_times_, max_rows);
+  get(in, frame_indices_, max_rows);
+}
+
+std::string state_fingerprint(const sph::FluidParticles& f) {
+  std::vector<std::size_t> by_id(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) by_id[f.id[i]] = i;
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](double v) {
+    unsigned char b[sizeof(double)];
+    std::memcpy(b, &v, sizeof v);
+    for (unsigned char c : b) { h ^= c; h *= 1099511628211ull; }
+  };
+  for (std::size_t i : by_id) {
+    mix(f.x[i]); mix(f.y[i]); mix(f.vx[i]); mix(f.vy[i]); mix(f.rho[i]);
+    if (!f.e.empty()) mix(f.e[i]);
+  }
+  std::ostringstream s;
+  s << std::hex << std::setw(16) << std::setfill('0') << h;
+  return s.str();
 }
 
 nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, int threads) {
@@ -152,6 +237,7 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
   j["particle_steps"] = particle_steps;
   j["particle_steps_per_s"] = r.wall_time_s > 0 ? particle_steps / r.wall_time_s : 0.0;
   j["threads"] = threads;
+  j["state_fingerprint"] = state_fingerprint(s.fluid());
   j["neighbour_lists"] = {{"skin_over_support", cfg.neighbour_skin_ratio}, {"rebuilds", s.neighbour_rebuilds()}};
   j["max_density_deviation"] = s.max_density_deviation_seen();
   j["wall_penetrations"] = r.max_wall_penetrations;

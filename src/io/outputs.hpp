@@ -1,8 +1,9 @@
 // What `sphflume run` writes into its output directory: gauges.csv, energy.csv,
-// probes.csv, frames/ (VTU + PVD) while running, and summary.json at the end. Every file is
+// probes.csv, frames/ (VTU + PVD), checkpoint.bin, and summary.json at the end. Every file is
 // written under a temporary name and renamed when complete.
 #pragma once
 #include <fstream>
+#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,9 @@ class AtomicTextFile {
 
 void write_text_atomically(const std::string& path, const std::string& text);
 
+// Keeps the time series in memory and writes them whole (gauges.csv, energy.csv, probes.csv
+// and the frames' .pvd index), atomically, at every checkpoint and at the end: a run killed at
+// any moment leaves complete files of what it had written so far.
 class RunWriter : public flume::RunObserver {
  public:
   RunWriter(const std::string& dir, const flume::Flume& flume, bool progress_bar);
@@ -33,20 +37,38 @@ class RunWriter : public flume::RunObserver {
   void on_energy(const flume::Flume&) override;
   void on_frame(const flume::Flume&, int index) override;
   void on_progress(const flume::Flume&, double fraction, double wall_s) override;
-  void finish();  // commits the files and the .pvd index
+  // Writes DIR/checkpoint.bin (header, solver state, cursor, these series) and the files so far.
+  void on_checkpoint(const flume::Flume&, const flume::RunCursor&) override;
+  // Writes the last good fluid state as frames/last_good.vtu.
+  void on_failure(const flume::Flume&) override;
+  void finish();  // writes the files and the .pvd index
+
+  // What a checkpoint records about how to rebuild the run (scene text, overrides, options).
+  void set_checkpoint_header(nlohmann::json header) { header_ = std::move(header); }
+  std::string checkpoint_path() const { return dir_ + "/checkpoint.bin"; }
+  void save(std::ostream& out) const;  // the series, for a checkpoint
+  void load(std::istream& in);
 
   // Kept in memory for the figures.
   std::vector<double> gauge_t;
   std::vector<std::vector<double>> gauge_eta;  // per gauge
 
  private:
+  void write_tables() const;
   std::string dir_;
   bool progress_bar_;
   double last_printed_s_ = -1e9;  // wall time of the last plain progress line
-  AtomicTextFile gauges_, energy_;
-  std::unique_ptr<AtomicTextFile> probes_;
-  std::vector<std::pair<double, std::string>> frames_;
+  std::vector<std::string> gauge_names_, probe_names_;
+  std::vector<double> energy_rows_;  // t, kinetic, potential, total, elastic, max_speed per row
+  std::vector<double> probe_rows_;   // t, then u, v per probe, per row
+  std::vector<double> frame_times_;
+  std::vector<int> frame_indices_;
+  nlohmann::json header_;
 };
+
+// The final fluid state in id order, hashed (FNV-1a, 64 bits, over the bytes of x, y, vx, vy,
+// rho and e): equal fingerprints mean bit-identical states (restart, thread counts).
+std::string state_fingerprint(const sph::FluidParticles& f);
 
 nlohmann::json summary_json(const flume::Flume& flume, const flume::RunResult& result, int threads);
 // Steady wave height at every gauge against Biesel (regular piston waves only).

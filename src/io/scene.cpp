@@ -154,6 +154,55 @@ Reader sub(Reader& parent, const std::string& k, const toml::table& t) {
   return Reader(t, parent.full(k), parent.file(), line_of(t));
 }
 
+// toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable when it classifies certain non-ASCII
+// characters outside strings and comments (U+00A1-U+0499, U+2DEE-U+31E7, U+FB06-U+FEFE: a stray
+// 'e' with an accent after a value is enough), which is undefined behaviour (found by `make fuzz`).
+// TOML allows non-ASCII text only inside strings and comments, so such text is refused here, with
+// its line, before toml++ sees it.
+void refuse_bare_non_ascii(const std::string& text, const std::string& file, long first_line) {
+  enum class In { plain, comment, basic, literal, ml_basic, ml_literal } in = In::plain;
+  long line = first_line;
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++line;
+      if (in == In::comment || in == In::basic || in == In::literal) in = In::plain;
+      continue;
+    }
+    switch (in) {
+      case In::plain:
+        if (c >= 0x80) throw SceneError(file, line, "", "TOML syntax: a non-ASCII character outside a string or comment");
+        if (c == '#') in = In::comment;
+        else if (c == '"') { if (text.compare(i, 3, "\"\"\"") == 0) { in = In::ml_basic; i += 2; } else in = In::basic; }
+        else if (c == '\'') { if (text.compare(i, 3, "'''") == 0) { in = In::ml_literal; i += 2; } else in = In::literal; }
+        break;
+      case In::comment: break;
+      case In::basic:
+        if (c == '\\') { if (i + 1 < n && text[i + 1] != '\n') ++i; }
+        else if (c == '"') in = In::plain;
+        break;
+      case In::literal: if (c == '\'') in = In::plain; break;
+      case In::ml_basic:
+        if (c == '\\') { if (i + 1 < n && text[i + 1] != '\n') ++i; }
+        else if (text.compare(i, 3, "\"\"\"") == 0) { in = In::plain; i += 2; }
+        break;
+      case In::ml_literal: if (text.compare(i, 3, "'''") == 0) { in = In::plain; i += 2; } break;
+    }
+  }
+}
+
+// toml::parse behind that guard; a syntax error becomes a SceneError at its line.
+toml::table parse_toml(const std::string& text, const std::string& file, const std::string& key = "") {
+  refuse_bare_non_ascii(text, file, key.empty() ? 1 : 0);
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(file, key.empty() ? static_cast<long>(e.source().begin.line) : 0, key,
+                     "TOML syntax: " + std::string(e.description()));
+  }
+}
+
 void apply_override(toml::table& root, const std::string& ov, const std::string& file) {
   const auto eq = ov.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -161,11 +210,13 @@ void apply_override(toml::table& root, const std::string& ov, const std::string&
   const std::string path = ov.substr(0, eq), value = ov.substr(eq + 1);
   toml::table parsed;
   try {
-    parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
+    parsed = parse_toml("v = " + value, file, path);
+  } catch (const SceneError&) {
     // A bare word is taken as a string, so --set wavemaker.type=piston works.
-    try { parsed = toml::parse("v = \"" + value + "\""); } catch (const toml::parse_error& e) {
-      throw SceneError(file, 0, path, "--set value is not a TOML value: " + std::string(e.description()));
+    try { parsed = parse_toml("v = \"" + value + "\"", file, path); } catch (const SceneError& e) {
+      const std::string what = e.what(), tag = "TOML syntax: ";
+      const auto k = what.find(tag);
+      throw SceneError(file, 0, path, "--set value is not a TOML value: " + (k == std::string::npos ? what : what.substr(k + tag.size())));
     }
   }
   toml::table* t = &root;
@@ -220,11 +271,19 @@ double parse_gauge_x(const toml::node& n, const std::string& file, const std::st
 
 std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, const std::string& file,
                                                         long line, const std::string& key) {
+  // A regular file of sensible size: a device (/dev/zero) or a huge file is refused, not read.
+  constexpr std::uintmax_t max_bytes = 64u << 20;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(csv, ec))
+    throw SceneError(file, line, key, "trajectory file " + csv + (std::filesystem::exists(csv, ec) ? " is not a regular file" : " does not exist"));
+  if (std::filesystem::file_size(csv, ec) > max_bytes)
+    throw SceneError(file, line, key, "trajectory file " + csv + " is larger than 64 MB");
   std::ifstream in(csv);
   if (!in) throw SceneError(file, line, key, "cannot open trajectory file " + csv);
   std::vector<std::pair<double, double>> rows;
   std::string s;
   long ln = 0;
+  bool header_seen = false;
   while (std::getline(in, s)) {
     ++ln;
     if (s.empty() || s[0] == '#') continue;
@@ -232,7 +291,7 @@ std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, c
     std::istringstream is(s);
     double t, x;
     if (!(is >> t >> x)) {
-      if (rows.empty()) continue;  // a header line
+      if (rows.empty() && !header_seen) { header_seen = true; continue; }  // one header line
       throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": expected two numbers t, x");
     }
     if (!std::isfinite(t) || !std::isfinite(x))
@@ -263,12 +322,7 @@ const std::map<std::string, Preset> presets{
 
 flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
                              const std::vector<std::string>& overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw SceneError(file, static_cast<long>(e.source().begin.line), "", "TOML syntax: " + std::string(e.description()));
-  }
+  toml::table root = parse_toml(text, file);
   for (const auto& ov : overrides) apply_override(root, ov, file);
 
   flume::FlumeSpec s;
@@ -297,6 +351,17 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   s.depth_m = fluid.number("depth_m", std::nullopt, 0, 1e3, true);
   s.density_kgpm3 = fluid.number("density_kgpm3", 1000.0, 0, 1e5, true);
   s.arrangement = fluid.string("arrangement", preset.arrangement, {"staggered", "square"});
+  long column_line = 0;
+  if (const toml::node* c = fluid.node("column_m")) {
+    column_line = line_of(*c);
+    const toml::array* a = c->as_array();
+    if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
+      fluid.fail("column_m", "must be [x_start_m, x_end_m], two numbers");
+    const double x0 = (*a)[0].value<double>().value(), x1 = (*a)[1].value<double>().value();
+    if (!std::isfinite(x0) || !std::isfinite(x1) || !(x0 >= 0) || !(x1 > x0))
+      fluid.fail("column_m", "needs 0 <= x_start_m < x_end_m, finite");
+    s.column_m = {x0, x1};
+  }
   fluid.finish();
 
   // [resolution]
@@ -384,6 +449,13 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   for (const auto& p : s.bed)
     if (p.y >= s.depth_m) tank.fail("bed_m", "the bed must stay below the still-water level");
   tank.finish();
+  if (s.column_m) {
+    if (s.column_m->second > s.length_m)
+      throw SceneError(file, column_line, "fluid.column_m", "the column must end inside the tank (length_m = " +
+                       std::to_string(s.length_m) + " m)");
+    if (s.column_m->second - s.column_m->first < 2 * s.spacing_m)
+      throw SceneError(file, column_line, "fluid.column_m", "the column must be at least two particle spacings wide");
+  }
   if (s.wavemaker.type == flume::WavemakerSpec::Type::Piston) {
     double travel = 0.5 * s.wavemaker.stroke_m;
     for (double x : s.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
@@ -573,6 +645,8 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
       ts.viscous = r.number("viscous", ts.viscous, 0, 2, true);
       ts.force = r.number("force", ts.force, 0, 2, true);
       ts.max_dt_s = r.number("max_dt_s", ts.max_dt_s, 0, 10, true);
+      ts.min_dt_s = r.number("min_dt_s", ts.min_dt_s, 0, 10, true);
+      if (ts.min_dt_s >= ts.max_dt_s) r.fail("min_dt_s", "must be below max_dt_s (" + std::to_string(ts.max_dt_s) + " s)");
       r.finish();
     }
     ph.finish();
@@ -593,14 +667,14 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
     s.output.gauge_interval_s = o.number("gauge_interval_s", s.output.gauge_interval_s, 0, s.duration_s, true);
     s.output.energy_interval_s = o.number("energy_interval_s", s.output.energy_interval_s, 0, s.duration_s, true);
     s.output.frame_interval_s = o.number("frame_interval_s", s.output.frame_interval_s, 0, 1e6);
+    s.output.checkpoint_interval_s = o.number("checkpoint_interval_s", s.output.checkpoint_interval_s, 0, 1e6);
     o.finish();
   }
   top.finish();
   return s;
 }
 
-namespace {
-std::string read_scene_file(const std::string& path) {
+std::string read_scene_text(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw SceneError(path, 0, "", "not a regular file");
@@ -611,19 +685,13 @@ std::string read_scene_file(const std::string& path) {
   if (in.bad()) throw SceneError(path, 0, "", "cannot read the scene file");
   return ss.str();
 }
-}  // namespace
 
 flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  return parse_scene(read_scene_file(path), path, overrides);
+  return parse_scene(read_scene_text(path), path, overrides);
 }
 
 std::string canonical_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(read_scene_file(path), path);
-  } catch (const toml::parse_error& e) {
-    throw SceneError(path, static_cast<long>(e.source().begin.line), "", "TOML syntax: " + std::string(e.description()));
-  }
+  toml::table root = parse_toml(read_scene_text(path), path);
   for (const auto& ov : overrides) apply_override(root, ov, path);
   if (const toml::table* wm = root["wavemaker"].as_table(); wm && wm->contains("trajectory_csv")) return "";
   std::ostringstream s;

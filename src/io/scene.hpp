@@ -19,6 +19,8 @@ class SceneError : public std::runtime_error {
 
 // overrides: "section.key=value" strings (TOML values), applied before validation.
 flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// The text of a scene file (SceneError if it cannot be read).
+std::string read_scene_text(const std::string& path);
 // The same from text in memory (path is used for messages and relative file names).
 flume::FlumeSpec parse_scene(const std::string& text, const std::string& path,
                              const std::vector<std::string>& overrides = {});

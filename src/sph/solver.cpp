@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <istream>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "sph/binary_io.hpp"
 #include "sph/dummy_walls.hpp"
 #include "sph/interaction.hpp"
 #include "sph/kernels.hpp"
@@ -103,8 +106,7 @@ Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls,
   if (c.energy) fluid_.de.assign(fluid_.size(), 0.0);
   update_neighbours(true);
   compute_rates(fluid_.vx, fluid_.vy, fluid_.rho);
-  for (std::size_t i = 0; i < fluid_.size(); ++i)
-    max_dev_seen_ = std::max(max_dev_seen_, std::abs(fluid_.rho[i] / c.eos.rho0 - 1.0));
+  check_health();  // the initial state too: a fault planted in it is reported at step 0
 }
 
 void Solver::update_neighbours(bool force) {
@@ -130,18 +132,25 @@ void Solver::update_neighbours(bool force) {
   ++rebuilds_;
   fluid_grid_.sort(f.x.data(), f.y.data(), n, perm_);
   f.permute(perm_, scratch_, scratch_id_);
-  const double support = kernel_support_ratio(config_.kernel) * config_.smoothing_length_m;
-  fluid_fluid_.build(fluid_grid_, f.x.data(), f.y.data(), n, f.x.data(), f.y.data(), support + skin_, true);
   x_ref_ = f.x;
   y_ref_ = f.y;
   if (wall_lists) {
     wall_grid_.sort(walls_.x.data(), walls_.y.data(), nw, perm_);
     walls_.permute(perm_, scratch_wall_, scratch_body_);
-    fluid_wall_.build(wall_grid_, f.x.data(), f.y.data(), n, walls_.x.data(), walls_.y.data(), wall_range_ + skin_, false);
-    if (config_.dummy_walls)
-      wall_fluid_.build(fluid_grid_, walls_.x.data(), walls_.y.data(), nw, f.x.data(), f.y.data(), support + skin_, false);
     wx_ref_ = walls_.x;
     wy_ref_ = walls_.y;
+  }
+  build_lists();
+}
+
+void Solver::build_lists() {
+  const std::size_t n = fluid_.size(), nw = walls_.size();
+  const double support = kernel_support_ratio(config_.kernel) * config_.smoothing_length_m;
+  fluid_fluid_.build(fluid_grid_, x_ref_.data(), y_ref_.data(), n, x_ref_.data(), y_ref_.data(), support + skin_, true);
+  if (uses_wall_grid()) {
+    fluid_wall_.build(wall_grid_, x_ref_.data(), y_ref_.data(), n, wx_ref_.data(), wy_ref_.data(), wall_range_ + skin_, false);
+    if (config_.dummy_walls)
+      wall_fluid_.build(fluid_grid_, wx_ref_.data(), wy_ref_.data(), nw, x_ref_.data(), y_ref_.data(), support + skin_, false);
   }
 }
 
@@ -397,6 +406,9 @@ const Health& Solver::step(double dt_limit) {
   last_dt_.dt = dt;
   auto& f = fluid_;
   const std::size_t n = f.size();
+  last_good_.x = f.x; last_good_.y = f.y; last_good_.vx = f.vx; last_good_.vy = f.vy;
+  last_good_.rho = f.rho; last_good_.id = f.id; last_good_.mass = f.mass;
+  last_good_time_ = time_;
   try {
     if (config_.integrator == Integrator::Symplectic) advance_symplectic(dt);
     else advance_leap_frog(dt);
@@ -546,6 +558,84 @@ void Solver::check_health() {
   }
   s << "; " << bad << " particle(s) failed at step " << steps_ << ", t = " << time_ << " s";
   health_.detail = s.str();
+}
+
+namespace {
+constexpr std::uint64_t state_magic = 0x5350484653544131ull;  // "SPHFSTA1"
+}
+
+void Solver::save_state(std::ostream& out) const {
+  using binary::put;
+  put(out, state_magic);
+  const auto& f = fluid_;
+  for (const auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.rho, &f.e, &f.ax, &f.ay, &f.drho, &f.de, &f.p, &f.p_over_rho2, &f.c})
+    put(out, *v);
+  put(out, f.id);
+  const auto& w = walls_;
+  for (const auto* v : {&w.x0, &w.y0, &w.x, &w.y, &w.vx, &w.vy, &w.p, &w.rho, &w.p_over_rho2, &w.c, &w.vx_visc, &w.vy_visc})
+    put(out, *v);
+  put(out, w.body);
+  for (const auto* v : {&x_ref_, &y_ref_, &wx_ref_, &wy_ref_, &mu_max_, &body_ax_, &body_ay_}) put(out, *v);
+  put(out, body_state_);
+  for (double v : {time_, a_max_, v_max_, c_max_, max_dev_seen_}) put(out, v);
+  for (long v : {steps_, settle_steps_, rebuilds_}) put(out, v);
+  put(out, pairs_);
+  put(out, last_dt_);
+}
+
+void Solver::load_state(std::istream& in) {
+  using binary::get;
+  std::uint64_t magic = 0;
+  get(in, magic);
+  if (magic != state_magic) throw std::runtime_error("not a solver state");
+  auto& f = fluid_;
+  const std::size_t n = f.size(), nw = walls_.size();
+  auto fixed = [&](auto& v, std::size_t expect, const char* what) {
+    get(in, v, expect);
+    if (v.size() != expect)
+      throw std::runtime_error(std::string("the checkpoint's ") + what + " do not fit this scene (" +
+                               std::to_string(v.size()) + " values, the scene builds " + std::to_string(expect) + ")");
+  };
+  const std::size_t ne = config_.energy ? n : 0;
+  for (auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.rho}) fixed(*v, n, "fluid particles");
+  for (auto* v : {&f.e}) fixed(*v, ne, "energy fields");
+  for (auto* v : {&f.ax, &f.ay, &f.drho}) fixed(*v, n, "fluid particles");
+  for (auto* v : {&f.de}) fixed(*v, ne, "energy fields");
+  for (auto* v : {&f.p, &f.p_over_rho2, &f.c}) fixed(*v, n, "fluid particles");
+  fixed(f.id, n, "fluid particles");
+  auto& w = walls_;
+  for (auto* v : {&w.x0, &w.y0, &w.x, &w.y, &w.vx, &w.vy}) fixed(*v, nw, "wall particles");
+  const std::size_t nd = config_.dummy_walls ? nw : 0;
+  for (auto* v : {&w.p, &w.rho, &w.p_over_rho2, &w.c}) fixed(*v, nd, "wall pressures");
+  const std::size_t nv = config_.dummy_walls && config_.dummy_walls->no_slip ? nw : 0;
+  for (auto* v : {&w.vx_visc, &w.vy_visc}) fixed(*v, nv, "wall velocities");
+  fixed(w.body, nw, "wall particles");
+  fixed(x_ref_, n, "list positions");
+  fixed(y_ref_, n, "list positions");
+  const std::size_t nr = uses_wall_grid() ? nw : 0;
+  fixed(wx_ref_, nr, "wall list positions");
+  fixed(wy_ref_, nr, "wall list positions");
+  fixed(mu_max_, n, "fluid particles");
+  fixed(body_ax_, motions_.size(), "wall bodies");
+  fixed(body_ay_, motions_.size(), "wall bodies");
+  fixed(body_state_, motions_.size(), "wall bodies");
+  for (double* v : {&time_, &a_max_, &v_max_, &c_max_, &max_dev_seen_}) get(in, *v);
+  for (long* v : {&steps_, &settle_steps_, &rebuilds_}) get(in, *v);
+  get(in, pairs_);
+  get(in, last_dt_);
+  // The particles are in the cell order of the last list build, so sorting the positions of
+  // that build again gives the identity and the lists come out as they were.
+  fluid_grid_.sort(x_ref_.data(), y_ref_.data(), n, perm_);
+  for (std::size_t k = 0; k < n; ++k)
+    if (perm_[k] != k) throw std::runtime_error("checkpoint: fluid particles are not in the order of their lists");
+  if (uses_wall_grid()) {
+    wall_grid_.sort(wx_ref_.data(), wy_ref_.data(), nw, perm_);
+    for (std::size_t k = 0; k < nw; ++k)
+      if (perm_[k] != k) throw std::runtime_error("checkpoint: wall particles are not in the order of their lists");
+  }
+  build_lists();
+  health_ = Health{};
+  last_good_ = FluidParticles{};
 }
 
 std::size_t Solver::bytes_allocated() const {

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -110,10 +111,23 @@ class Solver {
   long neighbour_rebuilds() const { return rebuilds_; }
   std::size_t bytes_allocated() const;
 
+  // The fluid as it was at the start of the last step (the last state that passed the health
+  // check), so a run that fails can write the last good frame. Position, velocity, density, id.
+  const FluidParticles& last_good_fluid() const { return last_good_; }
+  double last_good_time() const { return last_good_time_; }
+
+  // Checkpoints: everything a step depends on (the state, the rates at the current level, the
+  // positions the neighbour lists were built from, the counters). A solver built from the same
+  // scene that loads it continues bit for bit as the one that saved it would have.
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);  // throws std::runtime_error if it does not fit this solver
+
  private:
   // Re-sorts the particles by cell and rebuilds the neighbour lists when the displacement
   // since the last build could bring a pair from beyond the list radius into the support.
   void update_neighbours(bool force = false);
+  // Builds the Verlet lists from the reference positions (particles already in cell order).
+  void build_lists();
   void move_walls(double t);
   void move_walls_to(double t);  // moves the walls, if any move
   void evaluate_rates_ahead(double ahead);
@@ -159,6 +173,8 @@ class Solver {
   std::uint64_t pairs_ = 0;
   TimeStepInfo last_dt_;
   Health health_;
+  FluidParticles last_good_;
+  double last_good_time_ = 0;
 };
 
 }  // namespace sph

@@ -18,6 +18,7 @@ Verdict run_breakwater_velocity(const std::string& out_dir, Form form, const Swe
 Verdict run_reflection_frequency(const std::string& out_dir, Form form, const SweepOptions& sweep);
 Verdict run_reflection_height(const std::string& out_dir, Form form, const SweepOptions& sweep);
 Verdict run_reflection_width(const std::string& out_dir, Form form, const SweepOptions& sweep);
+Verdict run_stability(const std::string& out_dir, Form form, const SweepOptions& sweep);
 
 const std::map<std::string, StudyFn>& registry() {
   static const std::map<std::string, StudyFn> r{
@@ -36,6 +37,7 @@ const std::map<std::string, StudyFn>& registry() {
       {"reflection-frequency", run_reflection_frequency},
       {"reflection-height", run_reflection_height},
       {"reflection-width", run_reflection_width},
+      {"stability", run_stability},
   };
   return r;
 }

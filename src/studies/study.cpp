@@ -55,6 +55,15 @@ struct Recorder : flume::RunObserver {
     r->eta.resize(e.size());
     r->t.push_back(f.solver().time());
     for (std::size_t k = 0; k < e.size(); ++k) r->eta[k].push_back(e[k]);
+    const auto p = f.probe_readings();
+    r->probe.resize(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) r->probe[k].push_back(p[k]);
+    const auto& fl = f.solver().fluid();
+    r->x_max.push_back(fl.size() ? *std::max_element(fl.x.begin(), fl.x.end()) : 0.0);
+  }
+  void on_energy(const flume::Flume& f) override {
+    r->energy_t.push_back(f.solver().time());
+    r->energy.push_back(f.energy().total());
   }
 };
 }  // namespace
@@ -70,7 +79,7 @@ std::uint64_t fnv1a(const std::string& data, std::uint64_t h = 14695981039346656
 nlohmann::json to_json(const CaseResult& r, const std::string& scene) {
   const auto& h = r.run.health;
   const auto& ts = r.run.time_step;
-  return {{"format", 1}, {"scene", scene}, {"particles", r.particles}, {"particle_steps", r.particle_steps},
+  return {{"format", 2}, {"scene", scene}, {"particles", r.particles}, {"particle_steps", r.particle_steps},
           {"health", {{"ok", h.ok}, {"quantity", h.quantity}, {"detail", h.detail}, {"step", h.step},
                       {"time_s", h.time_s}, {"particle", h.particle}, {"value", h.value}}},
           {"wall_time_s", r.run.wall_time_s}, {"steps", r.run.steps}, {"settle_steps", r.run.settle_steps},
@@ -79,7 +88,9 @@ nlohmann::json to_json(const CaseResult& r, const std::string& scene) {
           {"time_step", {{"min_dt_s", ts.min_dt_s}, {"max_dt_s", ts.max_dt_s}, {"mean_dt_s", ts.mean_dt_s},
                          {"limited_by_courant", ts.limited_by_courant}, {"limited_by_viscous", ts.limited_by_viscous},
                          {"limited_by_force", ts.limited_by_force}, {"limited_by_output", ts.limited_by_output}}},
-          {"t", r.t}, {"eta", r.eta}};
+          {"t", r.t}, {"eta", r.eta}, {"probe", r.probe}, {"x_max", r.x_max}, {"energy_t", r.energy_t},
+          {"energy", r.energy}, {"max_density_deviation", r.max_density_deviation},
+          {"particles_outside_tank", r.particles_outside_tank}};
 }
 
 // Reads a cached run into r; false when there is none, or it is unreadable or of another scene.
@@ -88,7 +99,7 @@ bool read_cached(const std::string& file, const std::string& scene, CaseResult& 
   if (!in) return false;
   try {
     const auto j = nlohmann::json::parse(in);
-    if (j.at("format") != 1 || j.at("scene") != scene) return false;
+    if (j.at("format") != 2 || j.at("scene") != scene) return false;
     auto& h = r.run.health;
     const auto& jh = j.at("health");
     h.ok = jh.at("ok"); h.quantity = jh.at("quantity"); h.detail = jh.at("detail"); h.step = jh.at("step");
@@ -105,6 +116,12 @@ bool read_cached(const std::string& file, const std::string& scene, CaseResult& 
     r.particle_steps = j.at("particle_steps");
     r.t = j.at("t").get<std::vector<double>>();
     r.eta = j.at("eta").get<std::vector<std::vector<double>>>();
+    r.probe = j.at("probe").get<std::vector<std::vector<double>>>();
+    r.x_max = j.at("x_max").get<std::vector<double>>();
+    r.energy_t = j.at("energy_t").get<std::vector<double>>();
+    r.energy = j.at("energy").get<std::vector<double>>();
+    r.max_density_deviation = j.at("max_density_deviation");
+    r.particles_outside_tank = j.at("particles_outside_tank");
     return true;
   } catch (const std::exception&) {
     return false;  // a damaged entry is run again and overwritten
@@ -176,6 +193,8 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
       r.run = flume::run(fl, flume::schedule_of(r.spec), rec);
       --running;
       r.particles = fl.fluid_count() + fl.wall_count();
+      r.max_density_deviation = fl.solver().max_density_deviation_seen();
+      r.particles_outside_tank = fl.fluid_outside_tank();
       r.particle_steps = static_cast<double>(r.particles) * (r.run.steps + r.run.settle_steps);
       if (!cache_file[k].empty()) {
         try {

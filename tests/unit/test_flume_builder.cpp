@@ -56,10 +56,12 @@ polygon_m = [[4.0, 0.0], [4.6, 0.0], [4.3, 0.15]]
   }
   BOOST_TEST(min_gap >= 0.75 * dx - 1e-12, "closest water-wall distance " << min_gap / dx << " dx");
   BOOST_TEST(fl.wall_penetrations() == 0);
-  // The bed's wall particles sit half a spacing below the surface, at x = 6.5 on the slope.
+  // The bed's wall particles sit half a spacing behind the surface, along its normal, at x = 6.5 on
+  // the slope (rising 0.25 over 3 m): (bed(x) - y) cos(theta) = dx / 2.
   bool found = false;
+  const double cos_theta = 3.0 / std::hypot(3.0, 0.25);
   for (std::size_t k = 0; k < w.size(); ++k)
-    if (std::abs(w.x[k] - 6.5) < 0.5 * dx && std::abs(w.y[k] - (fl.bed_y(w.x[k]) - 0.5 * dx)) < 1e-9) found = true;
+    if (std::abs(w.x[k] - 6.5) < 0.5 * dx && std::abs((fl.bed_y(w.x[k]) - w.y[k]) * cos_theta - 0.5 * dx) < 1e-9) found = true;
   BOOST_TEST(found);
 }
 

@@ -1,5 +1,5 @@
 // Gauges on still water read zero within dx/10; a raised water column reads its rise;
-// velocity probes read zero in still water.
+// velocity probes read zero in still water and the hydrostatic pressure.
 #define BOOST_TEST_MODULE gauges
 #include <boost/test/unit_test.hpp>
 #include <cmath>
@@ -31,9 +31,12 @@ BOOST_AUTO_TEST_CASE(still_water_reads_zero_within_a_tenth_of_dx) {
           BOOST_TEST(std::abs(eta) < spec.spacing_m / 10,
                      rows << " rows, " << arr << ", h/dx " << ratio << ": eta = " << eta << " m, dx = " << spec.spacing_m);
         }
-        const auto v = fl.probe_velocities();
+        const auto v = fl.probe_readings();  // u, v, p
         BOOST_TEST(v[0] == 0.0);
         BOOST_TEST(v[1] == 0.0);
+        // The lattice starts at hydrostatic density: the probe reads rho0 g (d - y) to 1 %.
+        const double p_hydro = spec.density_kgpm3 * spec.g_mps2 * (spec.depth_m - 0.2);
+        BOOST_TEST(std::abs(v[2] / p_hydro - 1.0) < 0.01, "p = " << v[2] << " Pa vs " << p_hydro);
       }
 }
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sys/wait.h>
 #include <sstream>
 #include <string>
 
@@ -93,6 +94,13 @@ const Case cases[] = {
     {"array of tables expected", 16, "x = \"0.5L\"\nprobe = 3", 17, "probe"},
     {"multisine with a stroke", 12, "signal = \"multisine\"\nrepeat_s = 20.0", 14, "wavemaker.stroke_m"},
     {"unknown signal", 12, "signal = \"chirp\"\nperiod_s = 1.5", 12, "wavemaker.signal"},
+    {"non-ASCII character after a value", 5, "depth_m = 0.5 \xc3\xa9", 5, ""},
+    {"U+FEEF in place of whitespace", 5, "depth_m\xef\xbb\xaf= 0.5", 5, ""},
+    {"column not a pair", 5, "depth_m = 0.5\ncolumn_m = [0.0]", 6, "fluid.column_m"},
+    {"column beyond the tank", 5, "depth_m = 0.5\ncolumn_m = [0.0, 4.0]", 6, "fluid.column_m"},
+    {"column backwards", 5, "depth_m = 0.5\ncolumn_m = [1.0, 0.5]", 6, "fluid.column_m"},
+    {"minimum step above the maximum", 20, "alpha = 0.05\n[physics.time_step]\nmin_dt_s = 0.1\nmax_dt_s = 0.01", 22, "physics.time_step.min_dt_s"},
+    {"negative checkpoint interval", 20, "alpha = 0.05\n[output]\ncheckpoint_interval_s = -1", 22, "output.checkpoint_interval_s"},
 };
 
 // A multisine scene: lines 10-16 replace the regular wavemaker of `good`.
@@ -125,6 +133,15 @@ BOOST_AUTO_TEST_CASE(each_malformed_scene_names_file_line_and_key) {
       BOOST_TEST(msg.find(c.key) != std::string::npos, c.what << ": key " << c.key << " not in " << msg);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(non_ascii_text_in_strings_and_comments_is_fine) {
+  std::string text = replace_line(good, 2, "name = \"Wellenkanal f\xc3\xbcr caf\xc3\xa9 \xef\xbb\xaf\" # \xc3\xa9t\xc3\xa9\n# \xef\xbb\xaf");
+  text = replace_line(text, 1, "[scene] # '''\xc3\xa9 \"");
+  BOOST_TEST(io::parse_scene(text, "utf8.toml").name == "Wellenkanal f\xc3\xbcr caf\xc3\xa9 \xef\xbb\xaf");
+  BOOST_TEST(io::parse_scene(text, "utf8.toml", {"scene.name='''multi\xc3\xa9'''"}).name == "multi\xc3\xa9");
+  BOOST_TEST(io::parse_scene(good, "x.toml", {"scene.name=caf\xc3\xa9"}).name == "caf\xc3\xa9");  // a bare word: a string
+  BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.depth_m=0.5\xc3\xa9"}), io::SceneError);  // then not a number
 }
 
 BOOST_AUTO_TEST_CASE(set_overrides_are_checked_too) {
@@ -190,6 +207,88 @@ BOOST_AUTO_TEST_CASE(the_cli_writes_nothing_for_a_bad_scene) {
   const std::string kept((std::istreambuf_iterator<char>(prev)), {});
   BOOST_TEST(kept == "{\"previous\": true}\n");  // the earlier result is untouched
   BOOST_TEST(!fs::exists(dir / "out" / "gauges.csv"));
+  fs::remove_all(dir);
+}
+
+namespace {
+// Runs `sphflume run SCENE --out DIR` into a directory holding an earlier result; returns the
+// exit code and the messages, and checks that the earlier result is untouched and nothing new
+// was written.
+struct CliOutcome { int rc; std::string log; };
+CliOutcome run_cli_on(const std::filesystem::path& scene, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  fs::remove_all(dir / "out");
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "summary.json") << "{\"previous\": true}\n";
+  const std::string cmd = std::string(bin) + " run '" + scene.string() + "' --out " + (dir / "out").string() + " > " +
+                          (dir / "log.txt").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream log(dir / "log.txt");
+  CliOutcome o{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, std::string((std::istreambuf_iterator<char>(log)), {})};
+  std::ifstream prev(dir / "out" / "summary.json");
+  const std::string kept((std::istreambuf_iterator<char>(prev)), {});
+  BOOST_TEST(kept == "{\"previous\": true}\n", scene << ": the earlier result was touched");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir / "out")) files += e.path().filename() != "summary.json";
+  BOOST_TEST(files == 0u, scene << ": wrote " << files << " file(s)");
+  return o;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_malformed_scene_fails_the_same_way_through_the_cli) {
+  // Each case above, written to a file and given to `sphflume run`: exit code 2, the message
+  // names file, line and key, no crash, and the output directory's earlier result survives.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sphflume_bad_scenes_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  int n = 0;
+  for (const Case& c : cases) {
+    const fs::path scene = dir / "bad.toml";
+    std::ofstream(scene) << replace_line(good, c.line, c.replacement);
+    const CliOutcome o = run_cli_on(scene, dir);
+    BOOST_TEST(o.rc == 2, c.what << ": exit code " << o.rc << ": " << o.log);
+    BOOST_TEST(o.log.find("bad.toml:" + std::to_string(c.expect_line) + ":") != std::string::npos, c.what << ": " << o.log);
+    BOOST_TEST(o.log.find(c.key) != std::string::npos, c.what << ": " << o.log);
+    ++n;
+  }
+  BOOST_TEST(n >= 30);
+  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(hostile_trajectory_files_and_scene_files_fail_cleanly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sphflume_hostile_files_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a_directory");
+  std::ofstream(dir / "garbage.csv") << "t,x\n0.0,0.0\nnot numbers at all\n";
+  std::ofstream(dir / "backwards.csv") << "0.0,0.0\n1.0,0.01\n0.5,0.02\n";
+  std::ofstream(dir / "nan.csv") << "0.0,0.0\n1.0,nan\n";
+  std::ofstream(dir / "two_headers.csv") << "t,x\nseconds,metres\n0.0,0.0\n1.0,0.01\n";
+  const std::pair<const char*, const char*> trajectories[] = {
+      {"/dev/zero", "not a regular file"}, {"a_directory", "not a regular file"},
+      {"garbage.csv", "garbage.csv:3"}, {"backwards.csv", "backwards.csv:3"}, {"nan.csv", "nan.csv:2"},
+      {"two_headers.csv", "two_headers.csv:2"}, {"missing.csv", "does not exist"}};
+  for (const auto& [csv, why] : trajectories) {
+    const fs::path scene = dir / "traj.toml";
+    std::ofstream(scene) << replace_line(good, 13, std::string("trajectory_csv = \"") + csv + "\"");
+    const CliOutcome o = run_cli_on(scene, dir);
+    BOOST_TEST(o.rc == 2, csv << ": exit code " << o.rc);
+    BOOST_TEST(o.log.find("traj.toml:13:") != std::string::npos, csv << ": " << o.log);
+    BOOST_TEST(o.log.find("wavemaker.trajectory_csv") != std::string::npos, csv << ": " << o.log);
+    BOOST_TEST(o.log.find(why) != std::string::npos, csv << ": " << o.log);
+  }
+  // Scene files that are not scenes: a directory, a missing file, binary garbage, a device.
+  std::string garbage;
+  for (int i = 0; i < 4000; ++i) garbage += static_cast<char>((i * 7919) % 256);
+  std::ofstream(dir / "garbage.toml", std::ios::binary) << garbage;
+  for (const fs::path& scene : {dir / "a_directory", dir / "absent.toml", dir / "garbage.toml", fs::path("/dev/zero")}) {
+    const CliOutcome o = run_cli_on(scene, dir);
+    BOOST_TEST(o.rc == 2, scene << ": exit code " << o.rc << ": " << o.log);
+    BOOST_TEST(o.log.find(scene.string()) != std::string::npos, scene << ": " << o.log);
+  }
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,81 @@
+#include "io/checkpoint.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/outputs.hpp"
+#include "solver_identity.hpp"
+#include "sph/binary_io.hpp"
+
+namespace io {
+namespace {
+constexpr char magic[] = "SPHFLUME-CHECKPOINT-1\n";
+constexpr std::uint64_t cursor_magic = 0x5350484643555231ull;  // "SPHFCUR1"
+}  // namespace
+
+const char* solver_identity() { return SPHFLUME_SOLVER_IDENTITY; }
+
+void write_checkpoint(const std::string& path, const nlohmann::json& header_in, const flume::Flume& fl,
+                      const flume::RunCursor& cur, const RunWriter& writer) {
+  using sph::binary::put;
+  nlohmann::json header = header_in;
+  header["format"] = 1;
+  header["solver_identity"] = solver_identity();
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out.write(magic, sizeof(magic) - 1);
+    put(out, header.dump());
+    fl.solver().save_state(out);
+    put(out, fl.gauge_zeros());
+    put(out, cursor_magic);
+    put(out, cur);
+    writer.save(out);
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + tmp + " (disk full?)");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": no checkpoint to resume (the run wrote none: set output.checkpoint_interval_s, or stop it with Ctrl-C)");
+  std::string head(sizeof(magic) - 1, '\0');
+  if (!in.read(head.data(), static_cast<std::streamsize>(head.size())) || head != magic)
+    throw std::runtime_error(path + ": not a sphflume checkpoint");
+  Checkpoint c;
+  std::string text;
+  try {
+    sph::binary::get(in, text, 1ull << 28);
+    c.header = nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": damaged checkpoint header (" + e.what() + ")");
+  }
+  if (c.header.value("format", 0) != 1) throw std::runtime_error(path + ": checkpoint format not supported");
+  if (c.header.value("solver_identity", "") != std::string(solver_identity()))
+    throw std::runtime_error(path + ": written by another build of the solver (sources, compiler or flags "
+                             "differ), so the continuation would not be the same arithmetic; rerun the scene");
+  std::ostringstream rest;
+  rest << in.rdbuf();
+  c.payload = rest.str();
+  return c;
+}
+
+void restore_checkpoint(const Checkpoint& c, flume::Flume& fl, flume::RunCursor& cur, RunWriter& writer) {
+  using sph::binary::get;
+  std::istringstream in(c.payload);
+  fl.solver().load_state(in);
+  std::vector<double> zeros;
+  get(in, zeros, fl.spec().gauges.size());
+  fl.set_gauge_zeros(zeros);
+  std::uint64_t m = 0;
+  get(in, m);
+  if (m != cursor_magic) throw std::runtime_error("checkpoint is corrupt (run cursor)");
+  get(in, cur);
+  writer.load(in);
+}
+
+}  // namespace io

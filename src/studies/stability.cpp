@@ -1,0 +1,428 @@
+// The stability suite (issue 7): hard cases run with the thesis preset and the modern preset,
+// each checked for what must hold whatever the accuracy: no NaN or Inf (the run finishes), no
+// particle through a wall or out of the tank, the density within a stated bound, and the energy
+// never rising where nothing does work on the water. Two cases are also measured against
+// experiments:
+//   dam break, surge front:    Martin & Moyce (1952) n^2 = 2, Koshizuka & Oka (1996);
+//   dam break, impact pressure: Lobovsky et al. (2014), sensor 2, 2.5-97.5 % band.
+// The wave cases: a steep wave (H/L = 0.1), a wave breaking over a high crest, the thesis's
+// coarse smoothing (h/dx = 0.8) and coarse resolution (250 x 5), 100 periods of validation
+// case 1, a step with a rectangular block (sharp corners), and a fast paddle that then stops.
+#include <gnuplot-iostream.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "flume/flume.hpp"
+#include "io/csv.hpp"
+#include "io/outputs.hpp"
+#include "io/plots.hpp"
+#include "studies/study.hpp"
+#include "waves/dispersion.hpp"
+#include "waves/wavemaker.hpp"
+
+namespace studies {
+namespace {
+
+// The density bound of a stable run: half the health check's stop (|rho/rho0 - 1| = 0.2), so a
+// run that passes keeps a factor 2 from being stopped. (The weakly compressible design, c0 =
+// 10 v, aims at (v/c0)^2 = 1 % in the bulk plus the hydrostatic g d / c0^2 = 1 %; the findings
+// report how far single particles at walls and impacts go beyond that.)
+constexpr double density_bound = 0.10;
+constexpr double design_density = 0.02;
+// Energy may rise by no more than this share of the energy at stake (the potential energy a dam
+// break releases, the energy a paddle has put in): the time integration's own error.
+constexpr double energy_rise_tolerance = 0.01;
+// Issue 7: the surge front within 5 % of Martin & Moyce up to the impact on the far wall.
+constexpr double front_tolerance = 0.05;
+
+struct Preset { std::string name; std::vector<std::string> sets; };
+const std::vector<Preset> presets{{"thesis", {"scene.preset=\"thesis\""}}, {"modern", {"scene.preset=\"modern\""}}};
+
+enum class Kind { front, pressure, wave, paddle_then_rest, long_run };
+
+struct StabilityCase {
+  std::string name, scene;
+  std::vector<std::string> sets;  // for every form
+  std::vector<std::string> quick_sets, standard_sets;
+  Kind kind;
+  std::string checks;  // what it stands for, for the report
+};
+
+// The thesis's validation case 1 (0.8 m, T = 2 s, 500 x 10, 20 s), the scheme left to the preset.
+const std::string case1 = "studies/stability/case1.toml";
+
+std::vector<StabilityCase> suite(Form form) {
+  std::vector<StabilityCase> c{
+      {"dam break: surge front", "studies/stability/dambreak_front.toml", {}, {}, {"resolution.particles_per_depth=80"},
+       Kind::front, "front against Martin \\& Moyce (1952), Koshizuka \\& Oka (1996)"},
+      {"dam break: impact pressure", "studies/stability/dambreak_pressure.toml", {}, {},
+       {"resolution.particles_per_depth=60"}, Kind::pressure, "pressure on the far wall against Lobovsky et al. (2014)"},
+      {"steep wave, H/L = 0.1", "studies/stability/steep_wave.toml", {}, {"scene.duration_s=6"}, {}, Kind::wave,
+       "a wave at 75 \\% of Miche's limit"},
+      {"breaking over a high crest", "studies/breakwater/base.toml",
+       {"wavemaker={type=\"piston\", period_s=1.5, height_m=0.12, ramp_periods=2}", "obstacle[0].height_m=0.34",
+        "scene.duration_s=16"},
+       {"scene.duration_s=8"}, {}, Kind::wave, "H = 0.12 m over 6 cm of water on the crest: the wave breaks"},
+      {"coarse smoothing, h/dx = 0.8", case1, {"resolution.smoothing_ratio=0.8"}, {"scene.duration_s=8"}, {}, Kind::wave,
+       "the thesis's smallest smoothing length"},
+      {"coarse resolution, 250 x 5", case1, {"resolution.particles_per_depth=5"}, {"scene.duration_s=8"}, {}, Kind::wave,
+       "the thesis's coarsest lattice"},
+      {"step and rectangular block", "studies/stability/steps_and_corners.toml", {}, {"scene.duration_s=6"}, {},
+       Kind::wave, "sharp corners of a step and a block"},
+      {"fast paddle, then at rest", "studies/stability/fast_paddle.toml", {}, {"scene.duration_s=5"}, {},
+       Kind::paddle_then_rest, "peak paddle speed 0.79 m/s; energy may only fall once it rests"},
+      {"long run: 100 periods of case 1", case1, {"scene.duration_s=200"}, {"scene.duration_s=20"}, {}, Kind::long_run,
+       "mass and mean water level after 100 periods"},
+  };
+  if (form == Form::quick) c[8].name = "long run: 10 periods of case 1";
+  return c;
+}
+
+std::vector<std::pair<double, double>> read_pairs(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::vector<std::pair<double, double>> out;
+  double a, b;
+  while (in >> a >> b) out.emplace_back(a, b);
+  return out;
+}
+
+// Linear interpolation of (t, y) at t; NaN outside.
+double at(const std::vector<double>& t, const std::vector<double>& y, double x) {
+  if (t.empty() || x < t.front() || x > t.back()) return NAN;
+  const auto it = std::lower_bound(t.begin(), t.end(), x);
+  if (it == t.begin()) return y.front();
+  const std::size_t k = static_cast<std::size_t>(it - t.begin());
+  const double s = (x - t[k - 1]) / (t[k] - t[k - 1]);
+  return y[k - 1] + s * (y[k] - y[k - 1]);
+}
+
+struct Checked {
+  std::string label;
+  bool finished = false;
+  std::string failure;
+  long penetrations = 0, outside = 0;
+  double density = 0, density_bound = 0;
+  double energy_rise = NAN;  // largest rise over the stake, where checked
+  std::string energy_note;
+  double mean_level_m = NAN, wave_height_m = NAN, range_m = NAN;
+  double wall_s = 0;
+  std::size_t particles = 0;
+};
+
+}  // namespace
+
+Verdict run_stability(const std::string& dir, Form form, const SweepOptions& sweep) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto cases = suite(form);
+  std::vector<Case> runs;
+  std::vector<std::pair<std::size_t, std::size_t>> which;  // (case, preset)
+  for (std::size_t c = 0; c < cases.size(); ++c)
+    for (std::size_t p = 0; p < presets.size(); ++p) {
+      Case k;
+      k.label = cases[c].name + ", " + presets[p].name;
+      k.scene = cases[c].scene;
+      k.overrides = presets[p].sets;
+      for (const auto* v : {&cases[c].sets, form == Form::quick ? &cases[c].quick_sets : &cases[c].standard_sets})
+        k.overrides.insert(k.overrides.end(), v->begin(), v->end());
+      if (cases[c].kind == Kind::front) k.frame_interval_s = 0.1;  // snapshots of the collapse
+      runs.push_back(k);
+      which.emplace_back(c, p);
+    }
+  std::filesystem::create_directories(dir);
+  const FrameHook snapshots = [&](std::size_t k, const flume::Flume& f, int frame) {
+    if (frame < 1 || frame > 3) return;
+    io::plot_snapshot(dir, f, "dambreak_" + presets[which[k].second].name + "_t" + std::to_string(frame), 0.6, -0.02);
+  };
+  const auto res = run_sweep("", runs, sweep, snapshots);
+
+  Verdict v;
+  v.study = "stability";
+  v.form = form;
+  std::vector<Checked> checked(res.size());
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const auto& r = res[k];
+    const auto& sc = cases[which[k].first];
+    Checked& c = checked[k];
+    v.particle_steps += r.particle_steps;
+    c.label = r.c.label;
+    c.finished = r.run.health.ok;
+    c.failure = r.run.health.ok ? "" : r.run.health.quantity + ": " + r.run.health.detail;
+    c.penetrations = r.run.max_wall_penetrations;
+    c.outside = r.particles_outside_tank;
+    c.density = r.max_density_deviation;
+    c.density_bound = density_bound;
+    c.wall_s = r.run.wall_time_s;
+    c.particles = r.particles;
+    // Energy: where nothing works on the water, it may only fall.
+    if (!r.energy.empty() && (sc.kind == Kind::front || sc.kind == Kind::pressure)) {
+      // At stake: the potential energy the column releases, from its height d/2 to the level it
+      // spreads to, (column width / tank length) d / 2.
+      const auto& s = r.spec;
+      const double w = s.column_m->second - s.column_m->first;
+      const double area = w * s.depth_m;
+      const double stake = s.density_kgpm3 * s.g_mps2 * area * 0.5 * (s.depth_m - area / s.length_m);
+      double rise = 0;
+      for (double e : r.energy) rise = std::max(rise, e - r.energy.front());
+      c.energy_rise = rise / stake;
+      c.energy_note = "rise over the released potential energy";
+    } else if (!r.energy.empty() && sc.kind == Kind::paddle_then_rest) {
+      // From the first trajectory sample after which the paddle stays at rest.
+      const auto& wt = r.spec.wavemaker.trajectory_t;
+      const auto& wx = r.spec.wavemaker.trajectory_x;
+      double stopped = wt.front();
+      for (std::size_t i = wx.size(); i-- > 0;)
+        if (wx[i] != 0.0) { stopped = wt[std::min(i + 1, wt.size() - 1)]; break; }
+      // Energy may only fall: the largest rise above the lowest energy seen since the stop, over
+      // the energy the paddle had put in by then.
+      double low = 1e300, rise = 0, injected = NAN;
+      for (std::size_t i = 0; i < r.energy.size(); ++i) {
+        if (r.energy_t[i] < stopped) continue;
+        if (!std::isfinite(injected)) injected = r.energy[i] - r.energy.front();
+        low = std::min(low, r.energy[i]);
+        rise = std::max(rise, r.energy[i] - low);
+      }
+      c.energy_rise = injected > 0 ? rise / injected : NAN;
+      std::ostringstream n;
+      n.precision(3);
+      n << "after the paddle stops (t >= " << stopped << " s): rise over the energy the paddle put in";
+      c.energy_note = n.str();
+    } else {
+      c.energy_note = "not checked while the paddle works (its work is not measured yet)";
+    }
+    if (sc.kind == Kind::long_run && r.run.health.ok && !r.t.empty()) {
+      // Mean water level over the last 5 periods at every gauge, against the wave height there.
+      const double T = r.spec.wavemaker.period_s, from = r.t.back() - 5 * T;
+      double sum = 0, hi = -1e9, lo = 1e9;
+      long n = 0;
+      for (const auto& eta : r.eta)
+        for (std::size_t i = 0; i < r.t.size(); ++i)
+          if (r.t[i] >= from) { sum += eta[i]; ++n; hi = std::max(hi, eta[i]); lo = std::min(lo, eta[i]); }
+      c.mean_level_m = n ? sum / n : NAN;
+      // Against the paddle's wave: Biesel's height for its stroke.
+      const auto lw = waves::dispersion(r.spec.depth_m, T, r.spec.g_mps2);
+      c.wave_height_m = r.spec.wavemaker.stroke_m * waves::piston_height_over_stroke(lw.kh);
+      c.range_m = hi - lo;
+    }
+  }
+
+  // Metrics: every case and preset.
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const Checked& c = checked[k];
+    v.metrics.push_back({"finishes (no NaN/Inf, density, domain, time step), " + c.label, c.finished ? 1.0 : 0.0,
+                         c.finished ? "finished" : c.failure, 1, c.finished, ""});
+    if (!c.finished) continue;
+    v.metrics.push_back({"fluid particles through a wall or out of the tank, " + c.label,
+                         static_cast<double>(std::max(c.penetrations, c.outside)), "none may be", 0,
+                         c.penetrations == 0 && c.outside == 0, "particles"});
+    v.metrics.push_back({"max |rho/rho0 - 1|, " + c.label, c.density,
+                         "half the health check's stop (0.2)", c.density_bound, c.density <= c.density_bound, ""});
+    if (std::isfinite(c.energy_rise))
+      v.metrics.push_back({"energy rise, " + c.label, c.energy_rise, c.energy_note, energy_rise_tolerance,
+                           c.energy_rise <= energy_rise_tolerance, "of the stake"});
+    if (std::isfinite(c.mean_level_m))
+      v.metrics.push_back({"|mean water level| over the last 5 periods / wave height, " + c.label,
+                           std::abs(c.mean_level_m) / c.wave_height_m, "set-down is 0.4 % of H here; 10 % means water lost or gained",
+                           0.1, std::abs(c.mean_level_m) <= 0.1 * c.wave_height_m, ""});
+  }
+
+  // The dam-break front against Martin & Moyce and Koshizuka & Oka.
+  const auto mm1 = read_pairs("reference_data/dambreak/mm_data_1.txt");
+  const auto mm2 = read_pairs("reference_data/dambreak/mm_data_2.txt");
+  const auto ko = read_pairs("reference_data/dambreak/ko_data.txt");
+  struct Front { std::string preset; std::vector<double> T, Z; double a, impact_T; };
+  std::vector<Front> fronts;
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    if (cases[which[k].first].kind != Kind::front || !res[k].run.health.ok) continue;
+    const auto& r = res[k];
+    const double a = r.spec.column_m->second, dx = r.spec.spacing_m;
+    Front f{presets[which[k].second].name, {}, {}, a, NAN};
+    const double scale = std::sqrt(2 * r.spec.g_mps2 / a);
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+      // The front is the last particle's centre plus half a spacing (the volume it stands for).
+      f.T.push_back(r.t[i] * scale);
+      f.Z.push_back((r.x_max[i] + 0.5 * dx) / a);
+      if (!std::isfinite(f.impact_T) && f.Z.back() >= r.spec.length_m / a - 1e-9) f.impact_T = f.T.back();
+    }
+    // Up to the impact (Z < 3.9, the last MM points before the wall at Z = 4).
+    double worst = 0, worst_T = 0, worst_ko = 0;
+    std::ostringstream pts;
+    pts.precision(3);
+    for (const auto& [T, Z] : mm2) {
+      if (Z >= 3.9) continue;
+      const double z = at(f.T, f.Z, T);
+      const double e = std::abs(z / Z - 1.0);
+      if (e > worst) { worst = e; worst_T = T; }
+      pts << " T = " << T << ": " << z << " vs " << Z << ";";
+    }
+    for (const auto& [T, Z] : ko)
+      if (Z < 3.9 && T > 0) worst_ko = std::max(worst_ko, std::abs(at(f.T, f.Z, T) / Z - 1.0));
+    v.metrics.push_back({"max |Z/Z_MM - 1| up to the impact, dam break, " + f.preset, worst,
+                         "Martin & Moyce (1952) a = 2.25 in; issue 7: within 5 %", front_tolerance, worst <= front_tolerance, ""});
+    std::ostringstream m;
+    m.precision(3);
+    m << "Dam-break front, " << f.preset << " preset (a/dx = " << a / dx << "): worst against Martin & Moyce at T = "
+      << worst_T << " (" << 100 * worst << " %); against Koshizuka & Oka within " << 100 * worst_ko
+      << " %; reaches the far wall at T = " << f.impact_T << ". Z(T):" << pts.str();
+    v.findings.push_back(m.str());
+    fronts.push_back(f);
+  }
+
+  // The impact pressure against Lobovsky et al.'s band.
+  const io::Table lob = io::read_csv("reference_data/dambreak/lobovsky2014_sensor2.csv");
+  const auto& lt = lob.column("t_over_T", "lobovsky2014_sensor2.csv");
+  const auto& l25 = lob.column("p2.5", "lobovsky2014_sensor2.csv");
+  const auto& l50 = lob.column("median", "lobovsky2014_sensor2.csv");
+  const auto& l975 = lob.column("p97.5", "lobovsky2014_sensor2.csv");
+  const double band_lo = *std::max_element(l25.begin(), l25.end()), band_hi = *std::max_element(l975.begin(), l975.end());
+  const double median_peak = *std::max_element(l50.begin(), l50.end());
+  auto first_above = [](const std::vector<double>& t, const std::vector<double>& p, double level) -> double {
+    for (std::size_t i = 0; i < p.size(); ++i) if (p[i] > level) return t[i];
+    return NAN;
+  };
+  const double impact_lo = first_above(lt, l975, 0.2), impact_hi = first_above(lt, l25, 0.2);
+  struct Pressure { std::string preset; std::vector<double> tt, p; double peak, peak_at, impact; };
+  std::vector<Pressure> pressures;
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    if (cases[which[k].first].kind != Kind::pressure || !res[k].run.health.ok || res[k].probe.size() < 3) continue;
+    const auto& r = res[k];
+    const double H = r.spec.depth_m, g = r.spec.g_mps2, rho_gH = r.spec.density_kgpm3 * g * H, T = std::sqrt(H / g);
+    Pressure p{presets[which[k].second].name, {}, {}, 0, 0, NAN};
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+      p.tt.push_back(r.t[i] / T);
+      p.p.push_back(r.probe[2][i] / rho_gH);
+      if (p.p.back() > p.peak) { p.peak = p.p.back(); p.peak_at = p.tt.back(); }
+    }
+    p.impact = first_above(p.tt, p.p, 0.2);
+    const bool inside = p.peak >= band_lo && p.peak <= band_hi;
+    const double miss = inside ? 0.0 : (p.peak < band_lo ? band_lo - p.peak : p.peak - band_hi);
+    v.metrics.push_back({"impact peak p/(rho g H) outside the 2.5-97.5 % band, dam break, " + p.preset, miss,
+                         "Lobovsky et al. (2014) sensor 2: peak band [" + std::to_string(band_lo).substr(0, 5) + ", " +
+                             std::to_string(band_hi).substr(0, 5) + "]",
+                         0, inside, ""});
+    std::ostringstream m;
+    m.precision(3);
+    m << "Impact pressure, " << p.preset << " preset (H/dx = " << H / r.spec.spacing_m << ", sampled every "
+      << r.spec.output.gauge_interval_s * 1e3 << " ms): peak p/(rho g H) = " << p.peak << " at t/T = " << p.peak_at
+      << " (measured: median peak " << median_peak << ", band " << band_lo << "-" << band_hi << "); the pressure first exceeds "
+      << "0.2 rho g H at t/T = " << p.impact << " (measured " << impact_lo << "-" << impact_hi << ")";
+    v.findings.push_back(m.str());
+    pressures.push_back(p);
+  }
+
+  // Findings per case: the margins.
+  for (const auto& c : checked) {
+    std::ostringstream m;
+    m.precision(3);
+    m << c.label << ": " << (c.finished ? "finished" : "UNSTABLE (" + c.failure + ")");
+    if (c.finished) {
+      m << "; density " << 100 * c.density << " % (bound " << 100 * c.density_bound << " %, design " << 100 * design_density
+        << " %); wall penetrations "
+        << c.penetrations << ", outside the tank " << c.outside;
+      if (std::isfinite(c.energy_rise)) m << "; energy rise " << 100 * c.energy_rise << " % (" << c.energy_note << ")";
+      else m << "; energy " << c.energy_note;
+      if (std::isfinite(c.mean_level_m))
+        m << "; mean level over the last 5 periods " << 1e3 * c.mean_level_m << " mm (Biesel height " << c.wave_height_m
+          << " m; the gauges' range then " << c.range_m << " m, waves reflected back and forth in the closed flume)";
+    }
+    m << "; " << c.particles << " particles, " << c.wall_s << " s";
+    v.findings.push_back(m.str());
+  }
+
+  // stability.csv: one row per case and preset.
+  {
+    io::AtomicTextFile csv(dir + "/stability.csv");
+    csv.out() << "case,finished,failure,max_wall_penetrations,particles_outside_tank,max_density_deviation,density_bound,"
+                 "energy_rise_over_stake,mean_level_m,wave_height_m,particles,wall_time_s\n";
+    for (const auto& c : checked)
+      csv.out() << '"' << c.label << "\"," << c.finished << ",\"" << c.failure << "\"," << c.penetrations << "," << c.outside
+                << "," << c.density << "," << c.density_bound << "," << c.energy_rise << "," << c.mean_level_m << ","
+                << c.wave_height_m << "," << c.particles << "," << c.wall_s << "\n";
+    csv.commit();
+  }
+  // Figures: the front and the pressure.
+  for (const char* ext : {"png", "pdf"}) {
+    Gnuplot gp;
+    gp << io::figure_output(dir + "/dambreak_front", ext, 1000, 700);
+    gp << "set title 'Dam-break surge front, column a x 2a (T = t sqrt(2g/a), Z = x/a)'\nset xlabel 'T'\nset ylabel 'Z'\n"
+          "set grid\nset key left top\nset xrange [0:3.6]\nset yrange [1:4.2]\n"
+          "plot '-' with points pt 7 ps 1.3 lc rgb 'black' title 'Martin & Moyce (1952), a = 2.25 in', "
+          "'-' with points pt 6 ps 1.3 lc rgb 'black' title 'Martin & Moyce (1952), a = 1.125 in', "
+          "'-' with points pt 5 ps 1.1 lc rgb '#808080' title 'Koshizuka & Oka (1996)'";
+    for (const auto& f : fronts) gp << ", '-' with lines lw 2 title 'SPH, " << f.preset << " preset'";
+    gp << "\n";
+    gp.send1d(mm2);
+    gp.send1d(mm1);
+    gp.send1d(ko);
+    for (const auto& f : fronts) {
+      std::vector<std::pair<double, double>> d;
+      for (std::size_t i = 0; i < f.T.size(); ++i) d.emplace_back(f.T[i], f.Z[i]);
+      gp.send1d(d);
+    }
+  }
+  for (const char* ext : {"png", "pdf"}) {
+    Gnuplot gp;
+    gp << io::figure_output(dir + "/dambreak_pressure", ext, 1000, 650);
+    gp << "set title 'Dam-break impact on the far wall, sensor 2 (15 mm above the bed), Lobovsky et al. (2014) H = 0.3 m'\n"
+          "set xlabel 't/T, T = sqrt(H/g)'\nset ylabel 'p / (rho g H)'\nset grid\nset key right top\nset xrange [2:6]\n"
+          "set style fill transparent solid 0.3 noborder\n"
+          "plot '-' using 1:2:3 with filledcurves lc rgb '#909090' title 'measured 2.5-97.5 %', "
+          "'-' with lines lw 1.5 lc rgb 'black' title 'measured median'";
+    for (const auto& p : pressures) gp << ", '-' with lines lw 1.5 title 'SPH, " << p.preset << " preset'";
+    gp << "\n";
+    std::vector<std::tuple<double, double, double>> band;
+    std::vector<std::pair<double, double>> med;
+    for (std::size_t i = 0; i < lt.size(); i += 2) { band.emplace_back(lt[i], l25[i], l975[i]); med.emplace_back(lt[i], l50[i]); }
+    gp.send1d(band);
+    gp.send1d(med);
+    for (const auto& p : pressures) {
+      std::vector<std::pair<double, double>> d;
+      for (std::size_t i = 0; i < p.tt.size(); ++i) d.emplace_back(p.tt[i], p.p[i]);
+      gp.send1d(d);
+    }
+  }
+
+  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ostringstream tex;
+  tex.precision(3);
+  tex << "% generated by sphflume study stability; do not edit\n\\clearpage\n\\section{Stability suite}\n\\label{sec:stability}\n"
+         "Hard cases, each with the thesis preset and the modern preset. What must hold whatever the accuracy: the run "
+         "finishes (no NaN or Inf, density within the health bound, no particle leaving the domain, no collapsing time "
+         "step), no particle through a wall or out of the tank, the density within "
+      << 100 * density_bound << "~\\% (half the health check's stop; the weakly compressible design, $c_0 = 10 v$, aims at "
+      << 100 * design_density << "~\\%), and the energy never rising by more than "
+      << 100 * energy_rise_tolerance
+      << "~\\% of the energy at stake where nothing works on the water. Form: " << form_name(form) << ".\n"
+      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.75\\textwidth]{studies/stability/dambreak_front.pdf}"
+         "\\caption{Dam-break surge front against Martin \\& Moyce (1952) and Koshizuka \\& Oka (1996).}\\end{figure}\n"
+      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.75\\textwidth]{studies/stability/dambreak_pressure.pdf}"
+         "\\caption{Dam-break impact pressure on the far wall against the 2.5--97.5~\\% band of Lobovsky et al. (2014).}"
+         "\\end{figure}\n";
+  for (const char* p : {"thesis", "modern"})
+    if (std::filesystem::exists(dir + "/dambreak_" + p + "_t2.pdf"))
+      tex << "\\begin{figure}[htbp]\\centering"
+          << "\\includegraphics[width=0.32\\textwidth]{studies/stability/dambreak_" << p << "_t1.pdf}"
+          << "\\includegraphics[width=0.32\\textwidth]{studies/stability/dambreak_" << p << "_t2.pdf}"
+          << "\\includegraphics[width=0.32\\textwidth]{studies/stability/dambreak_" << p << "_t3.pdf}"
+          << "\\caption{The collapsing column, " << p << " preset, at t = 0.1, 0.2, 0.3~s (colour: speed).}\\end{figure}\n";
+  tex << "\\begin{center}\\small\\begin{tabular}{p{5.6cm}rrrr}\\hline case & density & bound & penetrations & energy rise\\\\\\hline\n";
+  for (const auto& c : checked) {
+    tex << tex_escape(c.label) << " & ";
+    if (!c.finished) { tex << "\\multicolumn{4}{l}{unstable}\\\\\n"; continue; }
+    tex << 100 * c.density << "\\,\\% & " << 100 * c.density_bound
+        << "\\,\\% & " << std::max(c.penetrations, c.outside) << " & ";
+    if (std::isfinite(c.energy_rise)) tex << 100 * c.energy_rise << "\\,\\%";
+    else tex << "--";
+    tex << "\\\\\n";
+  }
+  tex << "\\hline\\end{tabular}\\end{center}\n" << findings_tex(v.findings);
+  io::write_text_atomically(dir + "/section.tex", tex.str());
+  return v;
+}
+
+}  // namespace studies

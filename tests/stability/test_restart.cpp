@@ -1,0 +1,206 @@
+// A run stopped at a checkpoint and resumed gives bit-identical gauges, energy, probes,
+// frames and final state to the run that was never stopped, with every effect switched on,
+// for both integrators; on 1 and 2 threads alike. Also: a damaged checkpoint is refused
+// with a clear message, and `sphflume run` stopped by SIGTERM resumes from the command line.
+#define BOOST_TEST_MODULE restart
+#include <omp.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/test/unit_test.hpp>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "flume/simulation.hpp"
+#include "io/checkpoint.hpp"
+#include "io/outputs.hpp"
+#include "io/scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string scene_path = std::string(SPHFLUME_SOURCE_DIR) + "/tests/stability/scenes/every_effect.toml";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Sets the stop flag after the n-th gauge sample, as SIGINT would at that moment.
+struct StopAfter : io::RunWriter {
+  StopAfter(const std::string& dir, const flume::Flume& f, int n, volatile std::sig_atomic_t* flag)
+      : io::RunWriter(dir, f, false), left(n), stop(flag) {}
+  void on_gauges(const flume::Flume& f) override {
+    io::RunWriter::on_gauges(f);
+    if (--left == 0) *stop = 1;
+  }
+  int left;
+  volatile std::sig_atomic_t* stop;
+};
+
+struct Outcome { std::string fingerprint, gauges, energy, probes; long steps; };
+
+Outcome outcome(const fs::path& dir, const flume::Flume& f, const flume::RunResult& r) {
+  return {io::state_fingerprint(f.solver().fluid()), slurp(dir / "gauges.csv"), slurp(dir / "energy.csv"),
+          slurp(dir / "probes.csv"), r.steps};
+}
+
+Outcome uninterrupted(const fs::path& dir, const std::vector<std::string>& sets) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto spec = io::parse_scene(io::read_scene_text(scene_path), scene_path, sets);
+  flume::Flume f(spec);
+  io::RunWriter w(dir.string(), f, false);
+  const auto r = flume::run(f, flume::schedule_of(spec), w);
+  BOOST_REQUIRE(r.health.ok);
+  w.finish();
+  return outcome(dir, f, r);
+}
+
+Outcome stopped_and_resumed(const fs::path& dir, const std::vector<std::string>& sets, int stop_after, int threads) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string text = io::read_scene_text(scene_path);
+  {
+    const auto spec = io::parse_scene(text, scene_path, sets);
+    flume::Flume f(spec);
+    volatile std::sig_atomic_t stop = 0;
+    StopAfter w(dir.string(), f, stop_after, &stop);
+    w.set_checkpoint_header({{"scene_file", scene_path}, {"scene_text", text}, {"overrides", sets},
+                             {"figures", false}, {"frames", true}});
+    const auto r = flume::run(f, flume::schedule_of(spec), w, {}, &stop);
+    BOOST_REQUIRE(r.interrupted);
+    BOOST_REQUIRE(fs::exists(dir / "checkpoint.bin"));
+  }
+  omp_set_num_threads(threads);
+  const io::Checkpoint c = io::read_checkpoint((dir / "checkpoint.bin").string());
+  BOOST_TEST(c.header.at("overrides").get<std::vector<std::string>>() == sets);
+  const auto spec = io::parse_scene(c.header.at("scene_text").get<std::string>(), scene_path, sets);
+  flume::Flume f(spec);
+  io::RunWriter w(dir.string(), f, false);
+  flume::RunCursor cursor;
+  io::restore_checkpoint(c, f, cursor, w);
+  BOOST_TEST(f.solver().time() > 0.0);
+  const auto r = flume::run(f, flume::schedule_of(spec), w, cursor);
+  BOOST_REQUIRE(r.health.ok);
+  w.finish();
+  omp_set_num_threads(2);
+  return outcome(dir, f, r);
+}
+
+void same(const Outcome& a, const Outcome& b) {
+  BOOST_TEST(a.fingerprint == b.fingerprint);
+  BOOST_TEST(a.steps == b.steps);
+  BOOST_TEST((a.gauges == b.gauges));
+  BOOST_TEST((a.energy == b.energy));
+  BOOST_TEST((a.probes == b.probes));
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(resumed_runs_are_bit_identical) {
+  const fs::path tmp = fs::temp_directory_path() / "sphflume_restart_test";
+  for (const std::string integrator : {"leap_frog", "symplectic"}) {
+    BOOST_TEST_CONTEXT("integrator " << integrator) {
+      const std::vector<std::string> sets{"physics.integrator=\"" + integrator + "\""};
+      omp_set_num_threads(2);
+      const Outcome full = uninterrupted(tmp / "full", sets);
+      BOOST_TEST(full.gauges.size() > 1000u);
+      // Stopped in settling's wake (3rd sample), mid-run, and resumed on the other thread count.
+      same(full, stopped_and_resumed(tmp / "a", sets, 3, 1));
+      same(full, stopped_and_resumed(tmp / "b", sets, 31, 2));
+      for (int k = 0; k < 3; ++k)
+        BOOST_TEST((slurp(tmp / "full" / "frames" / ("frame_0000" + std::to_string(k) + ".vtu")) ==
+                    slurp(tmp / "b" / "frames" / ("frame_0000" + std::to_string(k) + ".vtu"))));
+    }
+  }
+  fs::remove_all(tmp);
+}
+
+BOOST_AUTO_TEST_CASE(damaged_or_foreign_checkpoints_are_refused) {
+  const fs::path tmp = fs::temp_directory_path() / "sphflume_restart_damaged";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  std::ofstream(tmp / "junk.bin") << "not a checkpoint";
+  BOOST_CHECK_THROW(io::read_checkpoint((tmp / "junk.bin").string()), std::runtime_error);
+  BOOST_CHECK_THROW(io::read_checkpoint((tmp / "absent.bin").string()), std::runtime_error);
+  // A real checkpoint cut short: the header reads, the state does not.
+  const std::string text = io::read_scene_text(scene_path);
+  const auto spec = io::parse_scene(text, scene_path);
+  {
+    flume::Flume f(spec);
+    volatile std::sig_atomic_t stop = 0;
+    StopAfter w(tmp.string(), f, 2, &stop);
+    w.set_checkpoint_header({{"scene_file", scene_path}, {"scene_text", text}, {"overrides", std::vector<std::string>{}},
+                             {"figures", false}, {"frames", false}});
+    flume::run(f, flume::schedule_of(spec), w, {}, &stop);
+  }
+  const std::string whole = slurp(tmp / "checkpoint.bin");
+  std::ofstream(tmp / "cut.bin", std::ios::binary) << whole.substr(0, whole.size() / 2);
+  const io::Checkpoint c = io::read_checkpoint((tmp / "cut.bin").string());
+  flume::Flume f(spec);
+  io::RunWriter w(tmp.string(), f, false);
+  flume::RunCursor cursor;
+  BOOST_CHECK_THROW(io::restore_checkpoint(c, f, cursor, w), std::runtime_error);
+  // A checkpoint of a coarser scene does not fit this one.
+  const io::Checkpoint other = io::read_checkpoint((tmp / "checkpoint.bin").string());
+  flume::Flume finer(io::parse_scene(text, scene_path, {"resolution.particles_per_depth=9"}));
+  io::RunWriter w2(tmp.string(), finer, false);
+  BOOST_CHECK_THROW(io::restore_checkpoint(other, finer, cursor, w2), std::runtime_error);
+  fs::remove_all(tmp);
+}
+
+BOOST_AUTO_TEST_CASE(the_cli_stops_on_sigterm_and_resumes) {
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  const fs::path tmp = fs::temp_directory_path() / "sphflume_restart_cli";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  auto sh = [&](const std::string& cmd) {
+    const int rc = std::system((cmd + " >>" + (tmp / "log.txt").string() + " 2>&1").c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  };
+  // Started in the background; SIGTERM once its first scheduled checkpoint exists.
+  const pid_t pid = fork();
+  BOOST_REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string out = (tmp / "stopped").string(), log = (tmp / "stopped.log").string();
+    execl("/bin/sh", "sh", "-c", (std::string("exec ") + bin + " run " + scene_path + " --out " + out +
+                                  " --no-figures --set scene.duration_s=4 2>" + log).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(tmp / "stopped" / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BOOST_REQUIRE(WIFEXITED(status));
+  BOOST_TEST(WEXITSTATUS(status) == 5);  // interrupted, checkpoint written
+  const std::string summary = slurp(tmp / "stopped" / "summary.json");
+  BOOST_TEST(summary.find("\"interrupted\"") != std::string::npos);
+  BOOST_TEST(summary.find("--resume") != std::string::npos);
+  // --resume takes the scene and its overrides from the checkpoint and refuses others beside it.
+  BOOST_TEST(sh(std::string(bin) + " run --resume " + (tmp / "stopped").string() + " --set scene.duration_s=1") == 2);
+  BOOST_TEST(sh(std::string(bin) + " run --resume " + (tmp / "stopped").string() + " --threads 1") == 0);
+  BOOST_TEST(!fs::exists(tmp / "stopped" / "checkpoint.bin"));  // removed when the run completes
+  BOOST_REQUIRE(sh(std::string(bin) + " run " + scene_path + " --out " + (tmp / "full4").string() +
+                   " --no-figures --set scene.duration_s=4") == 0);
+  auto fingerprint = [&](const fs::path& dir) {
+    const std::string s = slurp(dir / "summary.json");
+    const auto k = s.find("\"state_fingerprint\"");
+    return k == std::string::npos ? std::string() : s.substr(k, 40);
+  };
+  BOOST_TEST(!fingerprint(tmp / "full4").empty());
+  BOOST_TEST(fingerprint(tmp / "full4") == fingerprint(tmp / "stopped"));
+  BOOST_TEST((slurp(tmp / "full4" / "gauges.csv") == slurp(tmp / "stopped" / "gauges.csv")));
+  BOOST_TEST((slurp(tmp / "full4" / "energy.csv") == slurp(tmp / "stopped" / "energy.csv")));
+  fs::remove_all(tmp);
+}
