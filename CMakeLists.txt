@@ -148,4 +148,5 @@ sphflume_test(test_validation_short regression-short tests/regression/test_valid
 sphflume_test(test_breakwater_short regression-short tests/regression/test_breakwater_short.cpp)
 sphflume_test(test_restart stability tests/stability/test_restart.cpp)
 sphflume_test(test_blowup stability tests/stability/test_blowup.cpp)
+sphflume_test(test_stability_short stability tests/stability/test_stability_short.cpp)
 set_tests_properties(test_scene_errors test_restart test_blowup PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

@@ -154,11 +154,12 @@ Reader sub(Reader& parent, const std::string& k, const toml::table& t) {
   return Reader(t, parent.full(k), parent.file(), line_of(t));
 }
 
-// toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable when it classifies certain non-ASCII
-// characters outside strings and comments (U+00A1-U+0499, U+2DEE-U+31E7, U+FB06-U+FEFE: a stray
-// 'e' with an accent after a value is enough), which is undefined behaviour (found by `make fuzz`).
-// TOML allows non-ASCII text only inside strings and comments, so such text is refused here, with
-// its line, before toml++ sees it.
+// toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable when it asks whether one of the code
+// points U+00A1-U+0499, U+2C5E-U+2FFF, U+3001-U+3057 or U+FB26-U+FEFE is whitespace (a stray
+// accented letter after a value is enough): undefined behaviour, found by `make fuzz` (the
+// ranges measured by calling its classifier on every code point). TOML allows non-ASCII text
+// only inside strings and comments, so such text elsewhere is refused here, with its line,
+// before toml++ sees it.
 void refuse_bare_non_ascii(const std::string& text, const std::string& file, long first_line) {
   enum class In { plain, comment, basic, literal, ml_basic, ml_literal } in = In::plain;
   long line = first_line;
@@ -192,14 +193,32 @@ void refuse_bare_non_ascii(const std::string& text, const std::string& file, lon
   }
 }
 
-// toml::parse behind that guard; a syntax error becomes a SceneError at its line.
+// toml::parse behind that guard; a syntax error becomes a SceneError at its line. The text is
+// first parsed with every non-ASCII byte replaced by 'a', so toml++ never meets one while
+// scanning a malformed token (it classifies the characters of a bad value before reporting it:
+// found by `make fuzz`); only a document that is valid TOML that way, and has its non-ASCII
+// text only in strings and comments, is parsed as written.
 toml::table parse_toml(const std::string& text, const std::string& file, const std::string& key = "") {
-  refuse_bare_non_ascii(text, file, key.empty() ? 1 : 0);
+  auto fail = [&](const toml::parse_error& e) {
+    return SceneError(file, key.empty() ? static_cast<long>(e.source().begin.line) : 0, key,
+                      "TOML syntax: " + std::string(e.description()));
+  };
+  std::string ascii = text;
+  bool has_non_ascii = false;
+  for (char& c : ascii)
+    if (static_cast<unsigned char>(c) >= 0x80) { c = 'a'; has_non_ascii = true; }
+  if (has_non_ascii) {
+    try {
+      (void)toml::parse(ascii, file);
+    } catch (const toml::parse_error& e) {
+      throw fail(e);
+    }
+    refuse_bare_non_ascii(text, file, key.empty() ? 1 : 0);
+  }
   try {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
-    throw SceneError(file, key.empty() ? static_cast<long>(e.source().begin.line) : 0, key,
-                     "TOML syntax: " + std::string(e.description()));
+    throw fail(e);
   }
 }
 

@@ -102,6 +102,9 @@ double at(const std::vector<double>& t, const std::vector<double>& y, double x) 
   return y[k - 1] + s * (y[k] - y[k - 1]);
 }
 
+// The presets' colours, as in the other studies' figures (blue: thesis, red: modern).
+const char* colour_of(const std::string& preset) { return preset == "thesis" ? "#1f4f9f" : "#b03000"; }
+
 struct Checked {
   std::string label;
   bool finished = false;
@@ -249,26 +252,41 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
       f.Z.push_back((r.x_max[i] + 0.5 * dx) / a);
       if (!std::isfinite(f.impact_T) && f.Z.back() >= r.spec.length_m / a - 1e-9) f.impact_T = f.T.back();
     }
-    // Up to the impact (Z < 3.9, the last MM points before the wall at Z = 4).
+    // Up to the impact (Z < 3.9: the measured points before the wall at Z = 4), both of Martin &
+    // Moyce's n^2 = 2 series.
     double worst = 0, worst_T = 0, worst_ko = 0;
     std::ostringstream pts;
     pts.precision(3);
-    for (const auto& [T, Z] : mm2) {
-      if (Z >= 3.9) continue;
-      const double z = at(f.T, f.Z, T);
-      const double e = std::abs(z / Z - 1.0);
-      if (e > worst) { worst = e; worst_T = T; }
-      pts << " T = " << T << ": " << z << " vs " << Z << ";";
-    }
+    for (const auto* series : {&mm2, &mm1})
+      for (const auto& [T, Z] : *series) {
+        if (Z >= 3.9) continue;
+        const double z = at(f.T, f.Z, T);
+        const double e = std::abs(z / Z - 1.0);
+        if (e > worst) { worst = e; worst_T = T; }
+        pts << " T = " << T << ": " << z << " vs " << Z << ";";
+      }
     for (const auto& [T, Z] : ko)
       if (Z < 3.9 && T > 0) worst_ko = std::max(worst_ko, std::abs(at(f.T, f.Z, T) / Z - 1.0));
+    // The experiments released their columns by bursting a diaphragm or lifting a gate, which
+    // takes a moment: the same comparison with the SPH front delayed by the T0 in [0, 0.6] that
+    // fits best (a finding, not the metric).
+    double best_T0 = 0, best_shifted = 1e9;
+    for (double T0 = 0; T0 <= 0.6 + 1e-9; T0 += 0.005) {
+      double w = 0;
+      for (const auto* series : {&mm2, &mm1})
+        for (const auto& [T, Z] : *series)
+          if (Z < 3.9) w = std::max(w, std::abs(at(f.T, f.Z, T - T0) / Z - 1.0));
+      if (w < best_shifted) { best_shifted = w; best_T0 = T0; }
+    }
     v.metrics.push_back({"max |Z/Z_MM - 1| up to the impact, dam break, " + f.preset, worst,
-                         "Martin & Moyce (1952) a = 2.25 in; issue 7: within 5 %", front_tolerance, worst <= front_tolerance, ""});
+                         "Martin & Moyce (1952), a = 2.25 and 1.125 in; issue 7: within 5 %", front_tolerance, worst <= front_tolerance, ""});
     std::ostringstream m;
     m.precision(3);
     m << "Dam-break front, " << f.preset << " preset (a/dx = " << a / dx << "): worst against Martin & Moyce at T = "
       << worst_T << " (" << 100 * worst << " %); against Koshizuka & Oka within " << 100 * worst_ko
-      << " %; reaches the far wall at T = " << f.impact_T << ". Z(T):" << pts.str();
+      << " %; reaches the far wall at T = " << f.impact_T << ". Delayed by T0 = " << best_T0 << " (t0 = "
+      << 1e3 * best_T0 / scale << " ms, the release of the experiments' columns took a moment) it is within "
+      << 100 * best_shifted << " % of Martin & Moyce. Z(T):" << pts.str();
     v.findings.push_back(m.str());
     fronts.push_back(f);
   }
@@ -351,10 +369,10 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
     gp << io::figure_output(dir + "/dambreak_front", ext, 1000, 700);
     gp << "set title 'Dam-break surge front, column a x 2a (T = t sqrt(2g/a), Z = x/a)'\nset xlabel 'T'\nset ylabel 'Z'\n"
           "set grid\nset key left top\nset xrange [0:3.6]\nset yrange [1:4.2]\n"
-          "plot '-' with points pt 7 ps 1.3 lc rgb 'black' title 'Martin & Moyce (1952), a = 2.25 in', "
-          "'-' with points pt 6 ps 1.3 lc rgb 'black' title 'Martin & Moyce (1952), a = 1.125 in', "
-          "'-' with points pt 5 ps 1.1 lc rgb '#808080' title 'Koshizuka & Oka (1996)'";
-    for (const auto& f : fronts) gp << ", '-' with lines lw 2 title 'SPH, " << f.preset << " preset'";
+          "plot '-' with points pt 7 ps 1.3 lc rgb 'black' title 'Martin and Moyce (1952), a = 2.25 in', "
+          "'-' with points pt 6 ps 1.3 lc rgb 'black' title 'Martin and Moyce (1952), a = 1.125 in', "
+          "'-' with points pt 5 ps 1.1 lc rgb '#808080' title 'Koshizuka and Oka (1996)'";
+    for (const auto& f : fronts) gp << ", '-' with lines lw 2 lc rgb '" << colour_of(f.preset) << "' title 'SPH, " << f.preset << " preset'";
     gp << "\n";
     gp.send1d(mm2);
     gp.send1d(mm1);
@@ -368,12 +386,13 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
   for (const char* ext : {"png", "pdf"}) {
     Gnuplot gp;
     gp << io::figure_output(dir + "/dambreak_pressure", ext, 1000, 650);
-    gp << "set title 'Dam-break impact on the far wall, sensor 2 (15 mm above the bed), Lobovsky et al. (2014) H = 0.3 m'\n"
-          "set xlabel 't/T, T = sqrt(H/g)'\nset ylabel 'p / (rho g H)'\nset grid\nset key right top\nset xrange [2:6]\n"
+    gp << "set title 'Dam-break impact on the far wall, sensor 2 (15 mm above the bed); measured: Lobovsky et al. (2014), H = 0.3 m'\n"
+          "set xlabel 't/T, T = sqrt(H/g)'\nset ylabel 'p / (rho g H)  (clipped at -1 and 6; the peaks are in the verdict)'\n"
+          "set grid\nset key right top\nset xrange [2:6]\nset yrange [-1:6]\n"
           "set style fill transparent solid 0.3 noborder\n"
           "plot '-' using 1:2:3 with filledcurves lc rgb '#909090' title 'measured 2.5-97.5 %', "
           "'-' with lines lw 1.5 lc rgb 'black' title 'measured median'";
-    for (const auto& p : pressures) gp << ", '-' with lines lw 1.5 title 'SPH, " << p.preset << " preset'";
+    for (const auto& p : pressures) gp << ", '-' with lines lw 1.2 lc rgb '" << colour_of(p.preset) << "' title 'SPH, " << p.preset << " preset'";
     gp << "\n";
     std::vector<std::tuple<double, double, double>> band;
     std::vector<std::pair<double, double>> med;
