@@ -149,4 +149,5 @@ sphflume_test(test_breakwater_short regression-short tests/regression/test_break
 sphflume_test(test_restart stability tests/stability/test_restart.cpp)
 sphflume_test(test_blowup stability tests/stability/test_blowup.cpp)
 sphflume_test(test_stability_short stability tests/stability/test_stability_short.cpp)
+sphflume_test(test_paddle_work stability tests/stability/test_paddle_work.cpp)
 set_tests_properties(test_scene_errors test_restart test_blowup PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

@@ -59,7 +59,8 @@ void RunWriter::on_gauges(const flume::Flume& f) {
 
 void RunWriter::on_energy(const flume::Flume& f) {
   const auto e = f.energy();
-  for (double v : {f.solver().time(), e.kinetic, e.potential, e.total(), e.elastic, f.max_fluid_speed()})
+  for (double v : {f.solver().time(), e.kinetic, e.potential, e.total(), e.elastic, f.max_fluid_speed(),
+                   f.solver().wall_work()})
     energy_rows_.push_back(v);
 }
 
@@ -111,10 +112,11 @@ void RunWriter::write_tables() const {
   }
   {
     AtomicTextFile e(dir_ + "/energy.csv");
-    e.out() << "t,kinetic,potential,total,elastic,max_speed\n";
-    for (std::size_t r = 0; r + 6 <= energy_rows_.size(); r += 6)
+    e.out() << "t,kinetic,potential,total,elastic,max_speed,wall_work\n";
+    for (std::size_t r = 0; r + 7 <= energy_rows_.size(); r += 7)
       e.out() << energy_rows_[r] << "," << energy_rows_[r + 1] << "," << energy_rows_[r + 2] << ","
-              << energy_rows_[r + 3] << "," << energy_rows_[r + 4] << "," << energy_rows_[r + 5] << "\n";
+              << energy_rows_[r + 3] << "," << energy_rows_[r + 4] << "," << energy_rows_[r + 5] << ","
+              << energy_rows_[r + 6] << "\n";
     e.commit();
   }
   if (!probe_names_.empty()) {

@@ -78,9 +78,11 @@ void wall_pressure_pass(const Kernel& kernel, const NeighbourList& wall_fluid, c
 
 // Adds the wall terms to the fluid rates; returns the wall neighbours counted. With free slip
 // the viscous terms see no wall; with no slip they see the velocity of eq. 23.
-template <class Kernel, ViscosityModel Visc, bool NoSlip>
+// With Power, also adds to power[i] the rate of work per unit mass the walls do on i,
+// sum_k f_ik . v_k (zero from walls at rest; see lennard_jones_pass).
+template <class Kernel, ViscosityModel Visc, bool NoSlip, bool Power = false>
 std::uint64_t fluid_wall_pass(const Kernel& kernel, const NeighbourList& fluid_wall, const WallParticles& w,
-                              std::size_t n, const RateInputs& in, const RateOutputs& out) {
+                              std::size_t n, const RateInputs& in, const RateOutputs& out, double* power = nullptr) {
   const double support2 = kernel.support() * kernel.support();
   const double mw = w.mass, h = in.h, eta2 = in.eta2, alpha = in.av.alpha, beta = in.av.beta;
   const double four_nu = 4.0 * in.nu;
@@ -94,11 +96,11 @@ std::uint64_t fluid_wall_pass(const Kernel& kernel, const NeighbourList& fluid_w
     const Kernel W = kernel;  // a private copy: its constants stay in registers
     const double xi = in.x[i], yi = in.y[i], vxi = in.vx[i], vyi = in.vy[i];
     const double pi_term = in.p_over_rho2[i], rhoi = in.rho[i], ci = in.c[i];
-    double ax = 0, ay = 0, drho = 0, mu_max = 0;
+    double ax = 0, ay = 0, drho = 0, mu_max = 0, pw = 0;
     std::uint64_t local = 0;
     const std::uint32_t* __restrict nb = fluid_wall.row(i);
     const std::uint32_t m = fluid_wall.size(i), padded = fluid_wall.padded_size(i);
-#pragma omp simd reduction(+ : ax, ay, drho, local) reduction(max : mu_max)
+#pragma omp simd reduction(+ : ax, ay, drho, local, pw) reduction(max : mu_max)
     for (std::uint32_t q = 0; q < padded; ++q) {
       const std::uint32_t k = nb[q];
       const double rx = xi - WX[k], ry = yi - WY[k];
@@ -123,15 +125,18 @@ std::uint64_t fluid_wall_pass(const Kernel& kernel, const NeighbourList& fluid_w
           const double lam = four_nu * F * r2 / ((rhoi + WRHO[k]) * (r2 + eta2));
           ax += lam * vx;
           ay += lam * vy;
+          if constexpr (Power) pw += lam * (vx * WVX[k] + vy * WVY[k]);
         }
       }
       ax -= coeff * F * rx;
       ay -= coeff * F * ry;
+      if constexpr (Power) pw -= coeff * F * (rx * WVX[k] + ry * WVY[k]);
     }
     out.ax[i] += mw * ax;
     out.ay[i] += mw * ay;
     out.drho[i] += mw * drho;
     out.mu_max[i] = std::max(out.mu_max[i], mu_max);
+    if constexpr (Power) power[i] += mw * pw;
     pairs += local;
   }
   return pairs;

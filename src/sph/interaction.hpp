@@ -131,19 +131,23 @@ void energy_pass(const Kernel& W, const NeighbourList& list, std::size_t n,
 }
 
 // Lennard-Jones wall pass (Monaghan 1994): fluid particle i is pushed away from every wall
-// particle closer than r0. Adds to ax, ay.
-inline void lennard_jones_pass(const LennardJonesWall& lj, const NeighbourList& wall_list,
-                               const WallParticles& w, std::size_t n, const double* x,
-                               const double* y, double* ax, double* ay) {
+// particle closer than r0. Adds to ax, ay. With Power, also writes power[i], the rate of work
+// per unit mass the walls do on i, sum_k f_ik . v_k (zero from walls at rest): a moving
+// paddle's work on the water, for the energy audit.
+template <bool Power = false>
+void lennard_jones_pass(const LennardJonesWall& lj, const NeighbourList& wall_list,
+                        const WallParticles& w, std::size_t n, const double* x,
+                        const double* y, double* ax, double* ay, double* power = nullptr) {
   const double r02 = lj.r0 * lj.r0, D = lj.D;
   const double *__restrict WX = w.x.data(), *__restrict WY = w.y.data();
+  const double *__restrict WVX = w.vx.data(), *__restrict WVY = w.vy.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i];
-    double fx = 0, fy = 0;
+    double fx = 0, fy = 0, pw = 0;
     const std::uint32_t* __restrict nb = wall_list.row(i);
     const std::uint32_t m = wall_list.size(i), padded = wall_list.padded_size(i);
-#pragma omp simd reduction(+ : fx, fy)
+#pragma omp simd reduction(+ : fx, fy, pw)
     for (std::uint32_t k = 0; k < padded; ++k) {
       const std::uint32_t j = nb[k];
       const double rx = xi - WX[j], ry = yi - WY[j];
@@ -154,9 +158,11 @@ inline void lennard_jones_pass(const LennardJonesWall& lj, const NeighbourList& 
       const double F = inside ? D * (s2 * s2 - s2) / r2s : 0.0;  // LennardJonesWall::factor
       fx += F * rx;
       fy += F * ry;
+      if constexpr (Power) pw += F * (rx * WVX[j] + ry * WVY[j]);
     }
     ax[i] += fx;
     ay[i] += fy;
+    if constexpr (Power) power[i] += pw;
   }
 }
 

@@ -257,6 +257,9 @@ void Solver::compute_rates(const std::vector<double>& vx, const std::vector<doub
     in.rho_h = rho_h_.data();
   }
   const double g = config_.gravity ? config_.gravity->g : 0.0;
+  // The walls' work on the fluid (energy audit): only when some wall moves.
+  const bool power = walls_move_ && walls_.size() > 0;
+  if (power) wall_power_.assign(n, 0.0);
   auto passes = [&](const auto& W) {
     pairs_ = run_fluid_pass(W, visc, diffusion, fluid_fluid_, n, in, out);
     if (config_.energy) energy_pass(W, fluid_fluid_, n, in, av, f.de.data());
@@ -266,21 +269,32 @@ void Solver::compute_rates(const std::vector<double>& vx, const std::vector<doub
                             &body_ax_, &body_ay_, g, no_slip};
       wall_pressure_pass(W, wall_fluid_, eos, wp, walls_);
       using KW = std::decay_t<decltype(W)>;
-      auto wall_pass = [&]<bool NoSlip>() {
+      auto wall_pass = [&]<bool NoSlip, bool Power>() {
+        double* pw = Power ? wall_power_.data() : nullptr;
         switch (visc) {
-          case ViscosityModel::Artificial: fluid_wall_pass<KW, ViscosityModel::Artificial, NoSlip>(W, fluid_wall_, walls_, n, in, out); break;
-          case ViscosityModel::Laminar: fluid_wall_pass<KW, ViscosityModel::Laminar, NoSlip>(W, fluid_wall_, walls_, n, in, out); break;
-          default: fluid_wall_pass<KW, ViscosityModel::None, NoSlip>(W, fluid_wall_, walls_, n, in, out); break;
+          case ViscosityModel::Artificial: fluid_wall_pass<KW, ViscosityModel::Artificial, NoSlip, Power>(W, fluid_wall_, walls_, n, in, out, pw); break;
+          case ViscosityModel::Laminar: fluid_wall_pass<KW, ViscosityModel::Laminar, NoSlip, Power>(W, fluid_wall_, walls_, n, in, out, pw); break;
+          default: fluid_wall_pass<KW, ViscosityModel::None, NoSlip, Power>(W, fluid_wall_, walls_, n, in, out, pw); break;
         }
       };
-      if (no_slip) wall_pass.template operator()<true>();
-      else wall_pass.template operator()<false>();
+      if (no_slip) power ? wall_pass.template operator()<true, true>() : wall_pass.template operator()<true, false>();
+      else power ? wall_pass.template operator()<false, true>() : wall_pass.template operator()<false, false>();
     }
   };
   with_kernel(config_.kernel, h, passes);
-  if (config_.lennard_jones_wall && walls_.size() > 0)
-    lennard_jones_pass(*config_.lennard_jones_wall, fluid_wall_, walls_, n, f.x.data(),
-                       f.y.data(), f.ax.data(), f.ay.data());
+  if (config_.lennard_jones_wall && walls_.size() > 0) {
+    if (power)
+      lennard_jones_pass<true>(*config_.lennard_jones_wall, fluid_wall_, walls_, n, f.x.data(), f.y.data(),
+                               f.ax.data(), f.ay.data(), wall_power_.data());
+    else
+      lennard_jones_pass(*config_.lennard_jones_wall, fluid_wall_, walls_, n, f.x.data(), f.y.data(), f.ax.data(),
+                         f.ay.data());
+  }
+  // Summed in index order, one thread: the same on any thread count.
+  double P = 0;
+  if (power)
+    for (std::size_t i = 0; i < n; ++i) P += wall_power_[i];
+  wall_power_W_ = f.mass * P;
   double a2max = 0, v2max = 0, cmax = 0;
 #pragma omp parallel for schedule(static) reduction(max : a2max, v2max, cmax)
   for (std::size_t i = 0; i < n; ++i) {
@@ -350,7 +364,9 @@ void Solver::advance_leap_frog(double dt) {
     for (std::size_t i = 0; i < n; ++i) f.e[i] += half * f.de[i];
   move_walls_to(time_ + dt);
   update_neighbours();
+  const double power_before = wall_power_W_;
   evaluate_rates_ahead(half);
+  wall_work_J_ += half * (power_before + wall_power_W_);  // the trapezoid of the two half kicks
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     f.vx[i] += half * f.ax[i];
@@ -378,6 +394,7 @@ void Solver::advance_symplectic(double dt) {
   move_walls_to(time_ + half);
   update_neighbours();
   evaluate_rates_ahead(half);
+  wall_work_J_ += dt * wall_power_W_;  // the one kick, with the rates at n + 1/2
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     f.vx[i] += dt * f.ax[i];
@@ -452,6 +469,7 @@ const Health& Solver::settle(double duration_s, double timescale_s) {
   if (health_.ok) {
     time_ = 0;
     steps_ = 0;
+    wall_work_J_ = 0;
   }
   return health_;
 }
@@ -577,7 +595,7 @@ void Solver::save_state(std::ostream& out) const {
   put(out, w.body);
   for (const auto* v : {&x_ref_, &y_ref_, &wx_ref_, &wy_ref_, &mu_max_, &body_ax_, &body_ay_}) put(out, *v);
   put(out, body_state_);
-  for (double v : {time_, a_max_, v_max_, c_max_, max_dev_seen_}) put(out, v);
+  for (double v : {time_, a_max_, v_max_, c_max_, max_dev_seen_, wall_power_W_, wall_work_J_}) put(out, v);
   for (long v : {steps_, settle_steps_, rebuilds_}) put(out, v);
   put(out, pairs_);
   put(out, last_dt_);
@@ -619,7 +637,7 @@ void Solver::load_state(std::istream& in) {
   fixed(body_ax_, motions_.size(), "wall bodies");
   fixed(body_ay_, motions_.size(), "wall bodies");
   fixed(body_state_, motions_.size(), "wall bodies");
-  for (double* v : {&time_, &a_max_, &v_max_, &c_max_, &max_dev_seen_}) get(in, *v);
+  for (double* v : {&time_, &a_max_, &v_max_, &c_max_, &max_dev_seen_, &wall_power_W_, &wall_work_J_}) get(in, *v);
   for (long* v : {&steps_, &settle_steps_, &rebuilds_}) get(in, *v);
   get(in, pairs_);
   get(in, last_dt_);

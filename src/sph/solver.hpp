@@ -111,6 +111,11 @@ class Solver {
   long neighbour_rebuilds() const { return rebuilds_; }
   std::size_t bytes_allocated() const;
 
+  // Work done on the fluid by the moving walls (a paddle) since t = 0 of the solver's clock
+  // (settling does none), sum over steps of the power sum_i m_i sum_k f_ik . v_k integrated as
+  // the kicks apply it [J per metre of width]: the energy audit's input.
+  double wall_work() const { return wall_work_J_; }
+
   // The fluid as it was at the start of the last step (the last state that passed the health
   // check), so a run that fails can write the last good frame. Position, velocity, density, id.
   const FluidParticles& last_good_fluid() const { return last_good_; }
@@ -173,6 +178,9 @@ class Solver {
   std::uint64_t pairs_ = 0;
   TimeStepInfo last_dt_;
   Health health_;
+  std::vector<double> wall_power_;  // per fluid particle, per unit mass (scratch)
+  double wall_power_W_ = 0;         // at the last rate evaluation [W/m]
+  double wall_work_J_ = 0;
   FluidParticles last_good_;
   double last_good_time_ = 0;
 };

@@ -1,7 +1,7 @@
 // The stability suite (issue 7): hard cases run with the thesis preset and the modern preset,
 // each checked for what must hold whatever the accuracy: no NaN or Inf (the run finishes), no
 // particle through a wall or out of the tank, the density within a stated bound, and the energy
-// never rising where nothing does work on the water. Two cases are also measured against
+// never gaining more than the paddle's work (Solver::wall_work). Two cases are also measured against
 // experiments:
 //   dam break, surge front:    Martin & Moyce (1952) n^2 = 2, Koshizuka & Oka (1996);
 //   dam break, impact pressure: Lobovsky et al. (2014), sensor 2, 2.5-97.5 % band.
@@ -111,8 +111,10 @@ struct Checked {
   std::string failure;
   long penetrations = 0, outside = 0;
   double density = 0, density_bound = 0;
-  double energy_rise = NAN;  // largest rise over the stake, where checked
+  double energy_rise = NAN;  // the audit's largest excess over the stake
   std::string energy_note;
+  double paddle_work = 0;    // the paddle's largest work [J/m]
+  double rest_rise = NAN, rest_from_s = NAN;  // after the paddle stops: rise over its work
   double mean_level_m = NAN, wave_height_m = NAN, range_m = NAN;
   double wall_s = 0;
   std::size_t particles = 0;
@@ -162,41 +164,43 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
     c.density_bound = density_bound;
     c.wall_s = r.run.wall_time_s;
     c.particles = r.particles;
-    // Energy: where nothing works on the water, it may only fall.
-    if (!r.energy.empty() && (sc.kind == Kind::front || sc.kind == Kind::pressure)) {
-      // At stake: the potential energy the column releases, from its height d/2 to the level it
-      // spreads to, (column width / tank length) d / 2.
-      const auto& s = r.spec;
-      const double w = s.column_m->second - s.column_m->first;
-      const double area = w * s.depth_m;
-      const double stake = s.density_kgpm3 * s.g_mps2 * area * 0.5 * (s.depth_m - area / s.length_m);
-      double rise = 0;
-      for (double e : r.energy) rise = std::max(rise, e - r.energy.front());
-      c.energy_rise = rise / stake;
-      c.energy_note = "rise over the released potential energy";
-    } else if (!r.energy.empty() && sc.kind == Kind::paddle_then_rest) {
-      // From the first trajectory sample after which the paddle stays at rest.
+    // Energy audit: E(t) - E(0) may not exceed the work the paddle has done on the water, W(t)
+    // (viscosity, the sponge and impacts only take energy), beyond the time integration's
+    // allowance: a share of the energy at stake, the potential energy a dam break's column
+    // releases or the paddle's largest work.
+    if (!r.energy.empty() && r.wall_work.size() == r.energy.size()) {
+      double stake = 0;
+      if (sc.kind == Kind::front || sc.kind == Kind::pressure) {
+        const auto& s = r.spec;
+        const double area = (s.column_m->second - s.column_m->first) * s.depth_m;
+        stake = s.density_kgpm3 * s.g_mps2 * area * 0.5 * (s.depth_m - area / s.length_m);
+        c.energy_note = "E(t) - E(0) over the potential energy the column releases";
+      } else {
+        stake = *std::max_element(r.wall_work.begin(), r.wall_work.end());
+        c.energy_note = "E(t) - E(0) - W_paddle(t) over the paddle's work";
+      }
+      double excess = 0;
+      for (std::size_t i = 0; i < r.energy.size(); ++i)
+        excess = std::max(excess, r.energy[i] - r.energy.front() - r.wall_work[i]);
+      c.energy_rise = stake > 0 ? excess / stake : NAN;
+      c.paddle_work = sc.kind == Kind::front || sc.kind == Kind::pressure ? 0.0 : stake;
+    }
+    if (!r.energy.empty() && sc.kind == Kind::paddle_then_rest) {
+      // From the first trajectory sample after which the paddle stays at rest, energy may only
+      // fall: the largest rise above the lowest energy seen since, over the paddle's work.
       const auto& wt = r.spec.wavemaker.trajectory_t;
       const auto& wx = r.spec.wavemaker.trajectory_x;
       double stopped = wt.front();
       for (std::size_t i = wx.size(); i-- > 0;)
         if (wx[i] != 0.0) { stopped = wt[std::min(i + 1, wt.size() - 1)]; break; }
-      // Energy may only fall: the largest rise above the lowest energy seen since the stop, over
-      // the energy the paddle had put in by then.
-      double low = 1e300, rise = 0, injected = NAN;
+      double low = 1e300, rise = 0;
       for (std::size_t i = 0; i < r.energy.size(); ++i) {
         if (r.energy_t[i] < stopped) continue;
-        if (!std::isfinite(injected)) injected = r.energy[i] - r.energy.front();
         low = std::min(low, r.energy[i]);
         rise = std::max(rise, r.energy[i] - low);
       }
-      c.energy_rise = injected > 0 ? rise / injected : NAN;
-      std::ostringstream n;
-      n.precision(3);
-      n << "after the paddle stops (t >= " << stopped << " s): rise over the energy the paddle put in";
-      c.energy_note = n.str();
-    } else {
-      c.energy_note = "not checked while the paddle works (its work is not measured yet)";
+      c.rest_rise = c.paddle_work > 0 ? rise / c.paddle_work : NAN;
+      c.rest_from_s = stopped;
     }
     if (sc.kind == Kind::long_run && r.run.health.ok && !r.t.empty()) {
       // Mean water level over the last 5 periods at every gauge, against the wave height there.
@@ -226,8 +230,15 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
     v.metrics.push_back({"max |rho/rho0 - 1|, " + c.label, c.density,
                          "half the health check's stop (0.2)", c.density_bound, c.density <= c.density_bound, ""});
     if (std::isfinite(c.energy_rise))
-      v.metrics.push_back({"energy rise, " + c.label, c.energy_rise, c.energy_note, energy_rise_tolerance,
-                           c.energy_rise <= energy_rise_tolerance, "of the stake"});
+      v.metrics.push_back({"energy gained beyond the paddle's work, " + c.label, c.energy_rise, c.energy_note,
+                           energy_rise_tolerance, c.energy_rise <= energy_rise_tolerance, "of the stake"});
+    if (std::isfinite(c.rest_rise)) {
+      std::ostringstream note;
+      note.precision(3);
+      note << "energy may only fall once the paddle rests (t >= " << c.rest_from_s << " s); over the paddle's work";
+      v.metrics.push_back({"energy rise after the paddle stops, " + c.label, c.rest_rise, note.str(), energy_rise_tolerance,
+                           c.rest_rise <= energy_rise_tolerance, "of the work"});
+    }
     if (std::isfinite(c.mean_level_m))
       v.metrics.push_back({"|mean water level| over the last 5 periods / wave height, " + c.label,
                            std::abs(c.mean_level_m) / c.wave_height_m, "set-down is 0.4 % of H here; 10 % means water lost or gained",
@@ -342,8 +353,9 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
       m << "; density " << 100 * c.density << " % (bound " << 100 * c.density_bound << " %, design " << 100 * design_density
         << " %); wall penetrations "
         << c.penetrations << ", outside the tank " << c.outside;
-      if (std::isfinite(c.energy_rise)) m << "; energy rise " << 100 * c.energy_rise << " % (" << c.energy_note << ")";
-      else m << "; energy " << c.energy_note;
+      if (std::isfinite(c.energy_rise)) m << "; energy gained beyond the paddle's work " << 100 * c.energy_rise << " % (" << c.energy_note << ")";
+      if (c.paddle_work > 0) m << "; the paddle's work " << c.paddle_work << " J/m";
+      if (std::isfinite(c.rest_rise)) m << "; after it stops the energy rises by " << 100 * c.rest_rise << " % of that work";
       if (std::isfinite(c.mean_level_m))
         m << "; mean level over the last 5 periods " << 1e3 * c.mean_level_m << " mm (Biesel height " << c.wave_height_m
           << " m; the gauges' range then " << c.range_m << " m, waves reflected back and forth in the closed flume)";
@@ -356,10 +368,11 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
   {
     io::AtomicTextFile csv(dir + "/stability.csv");
     csv.out() << "case,finished,failure,max_wall_penetrations,particles_outside_tank,max_density_deviation,density_bound,"
-                 "energy_rise_over_stake,mean_level_m,wave_height_m,particles,wall_time_s\n";
+                 "energy_gain_over_stake,paddle_work_Jpm,rise_after_rest_over_work,mean_level_m,wave_height_m,particles,wall_time_s\n";
     for (const auto& c : checked)
       csv.out() << '"' << c.label << "\"," << c.finished << ",\"" << c.failure << "\"," << c.penetrations << "," << c.outside
-                << "," << c.density << "," << c.density_bound << "," << c.energy_rise << "," << c.mean_level_m << ","
+                << "," << c.density << "," << c.density_bound << "," << c.energy_rise << "," << c.paddle_work << ","
+                << c.rest_rise << "," << c.mean_level_m << ","
                 << c.wave_height_m << "," << c.particles << "," << c.wall_s << "\n";
     csv.commit();
   }
@@ -414,9 +427,10 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
          "finishes (no NaN or Inf, density within the health bound, no particle leaving the domain, no collapsing time "
          "step), no particle through a wall or out of the tank, the density within "
       << 100 * density_bound << "~\\% (half the health check's stop; the weakly compressible design, $c_0 = 10 v$, aims at "
-      << 100 * design_density << "~\\%), and the energy never rising by more than "
-      << 100 * energy_rise_tolerance
-      << "~\\% of the energy at stake where nothing works on the water. Form: " << form_name(form) << ".\n"
+      << 100 * design_density << "~\\%), and the energy never gaining more than the paddle's work (its power "
+         "$\\sum_i m_i \\sum_k \\mathbf{f}_{ik} \\cdot \\mathbf{v}_k$ over the moving wall particles $k$, integrated as "
+         "the kicks apply it) by more than "
+      << 100 * energy_rise_tolerance << "~\\% of the energy at stake. Form: " << form_name(form) << ".\n"
       << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.75\\textwidth]{studies/stability/dambreak_front.pdf}"
          "\\caption{Dam-break surge front against Martin \\& Moyce (1952) and Koshizuka \\& Oka (1996).}\\end{figure}\n"
       << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.75\\textwidth]{studies/stability/dambreak_pressure.pdf}"
@@ -429,7 +443,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
           << "\\includegraphics[width=0.32\\textwidth]{studies/stability/dambreak_" << p << "_t2.pdf}"
           << "\\includegraphics[width=0.32\\textwidth]{studies/stability/dambreak_" << p << "_t3.pdf}"
           << "\\caption{The collapsing column, " << p << " preset, at t = 0.1, 0.2, 0.3~s (colour: speed).}\\end{figure}\n";
-  tex << "\\begin{center}\\small\\begin{tabular}{p{5.6cm}rrrr}\\hline case & density & bound & penetrations & energy rise\\\\\\hline\n";
+  tex << "\\begin{center}\\small\\begin{tabular}{p{5.6cm}rrrr}\\hline case & density & bound & penetrations & energy gain\\\\\\hline\n";
   for (const auto& c : checked) {
     tex << tex_escape(c.label) << " & ";
     if (!c.finished) { tex << "\\multicolumn{4}{l}{unstable}\\\\\n"; continue; }

@@ -64,6 +64,7 @@ struct Recorder : flume::RunObserver {
   void on_energy(const flume::Flume& f) override {
     r->energy_t.push_back(f.solver().time());
     r->energy.push_back(f.energy().total());
+    r->wall_work.push_back(f.solver().wall_work());
   }
 };
 }  // namespace
@@ -89,7 +90,7 @@ nlohmann::json to_json(const CaseResult& r, const std::string& scene) {
                          {"limited_by_courant", ts.limited_by_courant}, {"limited_by_viscous", ts.limited_by_viscous},
                          {"limited_by_force", ts.limited_by_force}, {"limited_by_output", ts.limited_by_output}}},
           {"t", r.t}, {"eta", r.eta}, {"probe", r.probe}, {"x_max", r.x_max}, {"energy_t", r.energy_t},
-          {"energy", r.energy}, {"max_density_deviation", r.max_density_deviation},
+          {"energy", r.energy}, {"wall_work", r.wall_work}, {"max_density_deviation", r.max_density_deviation},
           {"particles_outside_tank", r.particles_outside_tank}};
 }
 
@@ -120,6 +121,7 @@ bool read_cached(const std::string& file, const std::string& scene, CaseResult& 
     r.x_max = j.at("x_max").get<std::vector<double>>();
     r.energy_t = j.at("energy_t").get<std::vector<double>>();
     r.energy = j.at("energy").get<std::vector<double>>();
+    r.wall_work = j.at("wall_work").get<std::vector<double>>();
     r.max_density_deviation = j.at("max_density_deviation");
     r.particles_outside_tank = j.at("particles_outside_tank");
     return true;
