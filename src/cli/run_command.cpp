@@ -104,12 +104,8 @@ Action add_run_command(CLI::App& app) {
       return exit_bad_input;
     }
     try {
-      if (resume) {
-        spec = io::parse_scene(scene_text, args->scene, args->sets);
-      } else {
-        scene_text = io::read_scene_text(args->scene);
-        spec = io::parse_scene(scene_text, args->scene, args->sets);
-      }
+      if (!resume) scene_text = io::read_scene_text(args->scene);
+      spec = io::parse_scene(scene_text, args->scene, args->sets);
       if (!args->frames) spec.output.frame_interval_s = 0;
       fl = std::make_unique<flume::Flume>(spec);
     } catch (const io::SceneError& e) {

@@ -58,6 +58,14 @@ double signed_area(const std::vector<Point>& p) {
   return 0.5 * a;
 }
 
+// The corner b moved by d along the unit normals n1, n2 of its two edges: b + d (n1 + n2) /
+// (1 + n1.n2) lies on both edges shifted by d.
+Point miter_offset(const Point& b, double n1x, double n1y, double n2x, double n2y, double d) {
+  const double dot = n1x * n2x + n1y * n2y;
+  const double s = d / std::max(1.0 + dot, 1e-6);
+  return {b.x + s * (n1x + n2x), b.y + s * (n1y + n2y)};
+}
+
 // Moves each edge of a counter-clockwise polygon inward by d and intersects neighbours.
 std::vector<Point> inset_polygon(std::vector<Point> p, double d) {
   if (signed_area(p) < 0) std::reverse(p.begin(), p.end());
@@ -71,17 +79,14 @@ std::vector<Point> inset_polygon(std::vector<Point> p, double d) {
     const double l1 = std::hypot(b.x - a.x, b.y - a.y), l2 = std::hypot(c.x - b.x, c.y - b.y);
     const double n1x = -(b.y - a.y) / l1, n1y = (b.x - a.x) / l1;
     const double n2x = -(c.y - b.y) / l2, n2y = (c.x - b.x) / l2;
-    // Offset corner b + d (n1 + n2) / (1 + n1.n2) lies on both shifted edges.
-    const double dot = n1x * n2x + n1y * n2y;
-    const double s = d / std::max(1.0 + dot, 1e-6);
-    out[k] = {b.x + s * (n1x + n2x), b.y + s * (n1y + n2y)};
+    out[k] = miter_offset(b, n1x, n1y, n2x, n2y, d);
   }
   return out;
 }
 
 // An open polyline running right to left (the bed from the far end back) moved by d to its
-// left-hand side, below the bed: each vertex along the mean of its segments' normals, scaled so
-// both offset segments stay d from the original (as inset_polygon does for solids).
+// left-hand side, below the bed: each vertex by miter_offset (an end vertex along its one
+// segment's normal), as inset_polygon does for solids.
 std::vector<Point> offset_below(const std::vector<Point>& line, double d) {
   const std::size_t n = line.size();
   if (n < 2) return line;
@@ -94,9 +99,7 @@ std::vector<Point> offset_below(const std::vector<Point>& line, double d) {
   std::vector<Point> out(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 < n ? k : n - 2;
-    const double dot = nx[a] * nx[b] + ny[a] * ny[b];
-    const double s = d / std::max(1.0 + dot, 1e-6);
-    out[k] = {line[k].x + s * (nx[a] + nx[b]), line[k].y + s * (ny[a] + ny[b])};
+    out[k] = miter_offset(line[k], nx[a], ny[a], nx[b], ny[b], d);
   }
   return out;
 }

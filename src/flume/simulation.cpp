@@ -42,14 +42,14 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
       cur.max_speed_mps = std::max(cur.max_speed_mps, flume.max_fluid_speed());
       ++energy.k;
     }
-    if (frames.active() && t >= frames.next() - eps) { obs.on_frame(flume, cur.frame_index++); ++frames.k; }
+    if (frames.active() && t >= frames.next() - eps) { obs.on_frame(flume, static_cast<int>(frames.k)); ++frames.k; }
   };
   auto checkpoint = [&] {
     cur.wall_time_s = wall_s();
     obs.on_checkpoint(flume, cur);
   };
   if (!cur.settled) {
-    cur.min_dt_s = std::numeric_limits<double>::infinity();
+    cur.time_step.min_dt_s = std::numeric_limits<double>::infinity();
     if (sched.settle_s > 0) {
       solver.settle(sched.settle_s, sched.settle_timescale_s);
       if (solver.health().ok) flume.zero_gauges();
@@ -63,13 +63,14 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
     const sph::Health& h = solver.step(target - solver.time());
     if (!h.ok) break;
     const sph::TimeStepInfo& dt = solver.last_time_step();
-    cur.min_dt_s = std::min(cur.min_dt_s, dt.dt);
-    cur.max_dt_s = std::max(cur.max_dt_s, dt.dt);
+    auto& ts = cur.time_step;
+    ts.min_dt_s = std::min(ts.min_dt_s, dt.dt);
+    ts.max_dt_s = std::max(ts.max_dt_s, dt.dt);
     cur.dt_sum += dt.dt;
-    if (dt.dt < std::min({dt.courant, dt.viscous, dt.force})) ++cur.limited_by_output;
-    else if (dt.dt == dt.force) ++cur.limited_by_force;
-    else if (dt.dt == dt.viscous) ++cur.limited_by_viscous;
-    else ++cur.limited_by_courant;
+    if (dt.dt < std::min({dt.courant, dt.viscous, dt.force})) ++ts.limited_by_output;
+    else if (dt.dt == dt.force) ++ts.limited_by_force;
+    else if (dt.dt == dt.viscous) ++ts.limited_by_viscous;
+    else ++ts.limited_by_courant;
     fire(solver.time());
     if (stop && *stop) {
       checkpoint();
@@ -90,14 +91,9 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
   res.health = solver.health();
   res.steps = solver.steps();
   res.settle_steps = solver.settle_steps();
-  auto& s = res.time_step;
-  s.min_dt_s = res.steps > 0 ? cur.min_dt_s : 0;
-  s.max_dt_s = cur.max_dt_s;
-  s.mean_dt_s = res.steps > 0 ? cur.dt_sum / res.steps : 0;
-  s.limited_by_courant = cur.limited_by_courant;
-  s.limited_by_viscous = cur.limited_by_viscous;
-  s.limited_by_force = cur.limited_by_force;
-  s.limited_by_output = cur.limited_by_output;
+  res.time_step = cur.time_step;
+  if (res.steps == 0) res.time_step.min_dt_s = 0;
+  res.time_step.mean_dt_s = res.steps > 0 ? cur.dt_sum / res.steps : 0;
   res.max_wall_penetrations = std::max(cur.max_wall_penetrations, flume.wall_penetrations());
   res.final_max_speed_mps = flume.max_fluid_speed();
   res.max_speed_mps = std::max(cur.max_speed_mps, res.final_max_speed_mps);

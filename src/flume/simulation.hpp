@@ -32,11 +32,9 @@ struct TimeStepStats {
 // and reports the same statistics as one that was never stopped.
 struct RunCursor {
   bool settled = false;        // settling done and the t = 0 samples taken
-  long gauge_k = 0, energy_k = 0, frame_k = 0, checkpoint_k = 1;
-  int frame_index = 0;
+  long gauge_k = 0, energy_k = 0, frame_k = 0, checkpoint_k = 1;  // samples taken (frame_k: the next frame's number)
   double dt_sum = 0;
-  double min_dt_s = 0, max_dt_s = 0;
-  long limited_by_courant = 0, limited_by_viscous = 0, limited_by_force = 0, limited_by_output = 0;
+  TimeStepStats time_step;     // so far (its mean is dt_sum / steps, set at the end)
   long max_wall_penetrations = 0;
   double max_speed_mps = 0;
   double wall_time_s = 0;      // spent before the current process (resumed runs)

@@ -74,10 +74,9 @@ std::string frame_name(int index) {
 
 void RunWriter::on_frame(const flume::Flume& f, int index) {
   write_vtu(dir_ + "/frames/" + frame_name(index), f.solver().fluid(), f.solver().walls(), f.solver().config().eos);
-  frame_times_.push_back(f.solver().time());
-  frame_indices_.push_back(index);
+  frame_times_.push_back(f.solver().time());  // frame k is frame_name(k): the run numbers them from 0
   std::vector<std::pair<double, std::string>> frames;
-  for (std::size_t k = 0; k < frame_times_.size(); ++k) frames.emplace_back(frame_times_[k], frame_name(frame_indices_[k]));
+  for (std::size_t k = 0; k < frame_times_.size(); ++k) frames.emplace_back(frame_times_[k], frame_name(static_cast<int>(k)));
   write_pvd(dir_ + "/frames/frames.pvd", frames);
 }
 
@@ -156,7 +155,6 @@ void RunWriter::save(std::ostream& out) const {
   put(out, energy_rows_);
   put(out, probe_rows_);
   put(out, frame_times_);
-  put(out, frame_indices_);
 }
 
 void RunWriter::load(std::istream& in) {
@@ -170,7 +168,6 @@ void RunWriter::load(std::istream& in) {
   get(in, energy_rows_, max_rows);
   get(in, probe_rows_, max_rows);
   get(in, frame_times_, max_rows);
-  get(in, frame_indices_, max_rows);
 }
 
 std::string state_fingerprint(const sph::FluidParticles& f) {

@@ -62,7 +62,6 @@ class RunWriter : public flume::RunObserver {
   std::vector<double> energy_rows_;  // t, kinetic, potential, total, elastic, max_speed, wall_work per row
   std::vector<double> probe_rows_;   // t, then u, v per probe, per row
   std::vector<double> frame_times_;
-  std::vector<int> frame_indices_;
   nlohmann::json header_;
 };
 

@@ -110,7 +110,7 @@ struct Checked {
   bool finished = false;
   std::string failure;
   long penetrations = 0, outside = 0;
-  double density = 0, density_bound = 0;
+  double density = 0;
   double energy_rise = NAN;  // the audit's largest excess over the stake
   std::string energy_note;
   double paddle_work = 0;    // the paddle's largest work [J/m]
@@ -161,7 +161,6 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
     c.penetrations = r.run.max_wall_penetrations;
     c.outside = r.particles_outside_tank;
     c.density = r.max_density_deviation;
-    c.density_bound = density_bound;
     c.wall_s = r.run.wall_time_s;
     c.particles = r.particles;
     // Energy audit: E(t) - E(0) may not exceed the work the paddle has done on the water, W(t)
@@ -228,7 +227,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
                          static_cast<double>(std::max(c.penetrations, c.outside)), "none may be", 0,
                          c.penetrations == 0 && c.outside == 0, "particles"});
     v.metrics.push_back({"max |rho/rho0 - 1|, " + c.label, c.density,
-                         "half the health check's stop (0.2)", c.density_bound, c.density <= c.density_bound, ""});
+                         "half the health check's stop (0.2)", density_bound, c.density <= density_bound, ""});
     if (std::isfinite(c.energy_rise))
       v.metrics.push_back({"energy gained beyond the paddle's work, " + c.label, c.energy_rise, c.energy_note,
                            energy_rise_tolerance, c.energy_rise <= energy_rise_tolerance, "of the stake"});
@@ -350,7 +349,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
     m.precision(3);
     m << c.label << ": " << (c.finished ? "finished" : "UNSTABLE (" + c.failure + ")");
     if (c.finished) {
-      m << "; density " << 100 * c.density << " % (bound " << 100 * c.density_bound << " %, design " << 100 * design_density
+      m << "; density " << 100 * c.density << " % (bound " << 100 * density_bound << " %, design " << 100 * design_density
         << " %); wall penetrations "
         << c.penetrations << ", outside the tank " << c.outside;
       if (std::isfinite(c.energy_rise)) m << "; energy gained beyond the paddle's work " << 100 * c.energy_rise << " % (" << c.energy_note << ")";
@@ -371,7 +370,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
                  "energy_gain_over_stake,paddle_work_Jpm,rise_after_rest_over_work,mean_level_m,wave_height_m,particles,wall_time_s\n";
     for (const auto& c : checked)
       csv.out() << '"' << c.label << "\"," << c.finished << ",\"" << c.failure << "\"," << c.penetrations << "," << c.outside
-                << "," << c.density << "," << c.density_bound << "," << c.energy_rise << "," << c.paddle_work << ","
+                << "," << c.density << "," << density_bound << "," << c.energy_rise << "," << c.paddle_work << ","
                 << c.rest_rise << "," << c.mean_level_m << ","
                 << c.wave_height_m << "," << c.particles << "," << c.wall_s << "\n";
     csv.commit();
@@ -447,7 +446,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
   for (const auto& c : checked) {
     tex << tex_escape(c.label) << " & ";
     if (!c.finished) { tex << "\\multicolumn{4}{l}{unstable}\\\\\n"; continue; }
-    tex << 100 * c.density << "\\,\\% & " << 100 * c.density_bound
+    tex << 100 * c.density << "\\,\\% & " << 100 * density_bound
         << "\\,\\% & " << std::max(c.penetrations, c.outside) << " & ";
     if (std::isfinite(c.energy_rise)) tex << 100 * c.energy_rise << "\\,\\%";
     else tex << "--";

@@ -14,8 +14,8 @@
 #include <thread>
 
 #include "flume/flume.hpp"
+#include "io/checkpoint.hpp"
 #include "io/outputs.hpp"
-#include "solver_identity.hpp"
 #include "io/scene.hpp"
 
 namespace studies {
@@ -159,7 +159,7 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
     if (!fresh) { copy_of[k] = it->second; done[k] = true; continue; }
     if (!caching) continue;
     std::ostringstream name;
-    name << options.run_cache << '/' << std::hex << fnv1a(std::string(SPHFLUME_SOLVER_IDENTITY) + '\n' + scene[k]) << ".json";
+    name << options.run_cache << '/' << std::hex << fnv1a(std::string(io::solver_identity()) + '\n' + scene[k]) << ".json";
     cache_file[k] = name.str();
     if (read_cached(cache_file[k], scene[k], out[k])) {
       done[k] = true;
