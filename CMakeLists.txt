@@ -21,11 +21,20 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+# The presets (src/io/presets.toml) compiled in as text.
+file(READ ${CMAKE_SOURCE_DIR}/src/io/presets.toml SPHFLUME_PRESETS_TOML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/presets.toml)
+configure_file(${CMAKE_SOURCE_DIR}/src/io/presets.cpp.in ${CMAKE_BINARY_DIR}/generated/presets.cpp @ONLY)
+set(SPHFLUME_SCENE_READER_SOURCES
+  src/io/scene/toml_text.cpp src/io/scene/sections.cpp src/io/scene/wavemaker.cpp
+  src/io/scene/physics.cpp src/io/scene/parse_scene.cpp ${CMAKE_BINARY_DIR}/generated/presets.cpp
+  src/sph/effects.cpp)
+
 # `make fuzz`: only the scene reader, built with clang's libFuzzer, AddressSanitizer and
 # UndefinedBehaviorSanitizer, and toml++ compiled in (header-only) so it is instrumented too.
 option(SPHFLUME_FUZZ "Build only the scene-reader fuzz target (clang)" OFF)
 if(SPHFLUME_FUZZ)
-  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp src/io/scene.cpp src/waves/dispersion.cpp src/waves/wavemaker.cpp)
+  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${SPHFLUME_SCENE_READER_SOURCES} src/waves/dispersion.cpp src/waves/wavemaker.cpp)
   target_include_directories(fuzz_scene PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_compile_options(fuzz_scene PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   # toml++ 3.3.0 asserts a parser invariant that "[" at the end of a line breaks, and then
@@ -48,7 +57,8 @@ endif()
 # What a run's results depend on, hashed into generated/solver_identity.hpp (the run cache's key).
 file(GLOB_RECURSE SPHFLUME_SOLVER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/sph/* ${CMAKE_SOURCE_DIR}/src/flume/* ${CMAKE_SOURCE_DIR}/src/waves/*
-  ${CMAKE_SOURCE_DIR}/src/io/scene.cpp ${CMAKE_SOURCE_DIR}/src/io/scene.hpp)
+  ${CMAKE_SOURCE_DIR}/src/base/* ${CMAKE_SOURCE_DIR}/src/io/scene/* ${CMAKE_SOURCE_DIR}/src/io/scene.hpp
+  ${CMAKE_SOURCE_DIR}/src/io/presets.toml)
 string(REPLACE ";" "\n" SPHFLUME_SOLVER_SOURCE_LINES "${SPHFLUME_SOLVER_SOURCES}")
 file(WRITE ${CMAKE_BINARY_DIR}/generated/solver_sources.txt "${SPHFLUME_SOLVER_SOURCE_LINES}\n")
 set(SPHFLUME_IDENTITY_HEADER ${CMAKE_BINARY_DIR}/generated/solver_identity.hpp)
@@ -63,7 +73,14 @@ add_custom_command(OUTPUT ${SPHFLUME_IDENTITY_HEADER}
 add_library(sphflume_core STATIC
   src/sph/neighbour_grid.cpp
   src/sph/neighbour_list.cpp
+  src/sph/particles.cpp
+  src/sph/neighbours.cpp
+  src/sph/health.cpp
   src/sph/solver.cpp
+  src/sph/rates.cpp
+  src/sph/time_step.cpp
+  src/sph/integrators.cpp
+  src/sph/solver_state.cpp
   src/flume/flume_builder.cpp
   src/flume/gauges.cpp
   src/flume/piston.cpp
@@ -74,7 +91,7 @@ add_library(sphflume_core STATIC
   src/waves/harmonics.cpp
   src/waves/obstacle.cpp
   src/waves/reflection.cpp
-  src/io/scene.cpp
+  ${SPHFLUME_SCENE_READER_SOURCES}
   src/io/outputs.cpp
   src/io/checkpoint.cpp
   src/io/vtu_writer.cpp
@@ -101,8 +118,8 @@ add_library(sphflume_core STATIC
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/waves/obstacle.cpp src/waves/harmonics.cpp src/waves/reflection.cpp
     PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
-  # and -Wrestrict inside std::string's operator+ (GCC bug 105651), which scene.cpp's messages trip.
-  set_source_files_properties(src/io/scene.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-restrict")
+  # and -Wrestrict inside std::string's operator+ (GCC bug 105651), which the scene reader's messages trip.
+  set_source_files_properties(${SPHFLUME_SCENE_READER_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-restrict")
 endif()
 target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl
@@ -119,6 +136,7 @@ add_executable(sphflume
   src/cli/bench_command.cpp
   src/cli/reflect_command.cpp
   src/cli/study_command.cpp
+  src/cli/presets_command.cpp
 )
 target_link_libraries(sphflume PRIVATE sphflume_core CLI11::CLI11)
 

@@ -90,20 +90,20 @@ Action add_bench_command(CLI::App& app) {
     struct Named { const char* name; Variant change; };
     const std::vector<Named> variants{
         {"thesis preset (baseline)", {}},
-        {"without artificial_viscosity", [](flume::FlumeSpec& s) { s.artificial_viscosity = false; }},
-        {"with energy equation", [](flume::FlumeSpec& s) { s.energy = true; }},
-        {"without gravity", [](flume::FlumeSpec& s) { s.gravity = false; }},
+        {"without artificial_viscosity", [](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); }},
+        {"with energy equation", [](flume::FlumeSpec& s) { s.effects.set(sph::EnergyEquation{}); }},
+        {"without gravity", [](flume::FlumeSpec& s) { s.effects.reset<sph::Gravity>(); }},
         {"gaussian kernel instead of cubic spline", [](flume::FlumeSpec& s) { s.kernel = sph::KernelType::Gaussian; }},
         {"wendland_c2 kernel instead of cubic spline", [](flume::FlumeSpec& s) { s.kernel = sph::KernelType::WendlandC2; }},
-        {"laminar instead of artificial viscosity", [](flume::FlumeSpec& s) { s.artificial_viscosity = false; s.laminar_viscosity = true; }},
-        {"with density diffusion (fourtakas)", [](flume::FlumeSpec& s) { s.density_diffusion = true; }},
-        {"with density diffusion (molteni_colagrossi)", [](flume::FlumeSpec& s) { s.density_diffusion = true; s.diffusion_variant = "molteni_colagrossi"; }},
-        {"symplectic integrator instead of leap-frog", [](flume::FlumeSpec& s) { s.integrator = "symplectic"; }},
-        {"dummy-particle walls (Adami 2012) instead of Lennard-Jones", [](flume::FlumeSpec& s) { s.lennard_jones_wall = false; s.dummy_particle_walls = true; }},
+        {"laminar instead of artificial viscosity", [](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::LaminarViscosity{}); }},
+        {"with density diffusion (fourtakas)", [](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{}); }},
+        {"with density diffusion (molteni_colagrossi)", [](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{.variant = sph::DensityDiffusion::Variant::MolteniColagrossi}); }},
+        {"symplectic integrator instead of leap-frog", [](flume::FlumeSpec& s) { s.integrator = sph::Integrator::Symplectic; }},
+        {"dummy-particle walls (Adami 2012) instead of Lennard-Jones", [](flume::FlumeSpec& s) { s.effects.reset<sph::LennardJonesWall>(); s.effects.set(sph::DummyParticleWalls{}); }},
         {"modern preset (Wendland h = 2 dx, laminar, Fourtakas, dummy walls)", [](flume::FlumeSpec& s) {
-           s.kernel = sph::KernelType::WendlandC2; s.smoothing_ratio = 2.0; s.artificial_viscosity = false;
-           s.laminar_viscosity = true; s.density_diffusion = true; s.lennard_jones_wall = false;
-           s.dummy_particle_walls = true; s.arrangement = "square"; }},
+           s.kernel = sph::KernelType::WendlandC2; s.smoothing_ratio = 2.0; s.effects.reset<sph::ArtificialViscosity>();
+           s.effects.set(sph::LaminarViscosity{}); s.effects.set(sph::DensityDiffusion{}); s.effects.reset<sph::LennardJonesWall>();
+           s.effects.set(sph::DummyParticleWalls{}); s.arrangement = "square"; }},
         {"with a sponge layer over the last 5 m", [](flume::FlumeSpec& s) { s.absorber = {"sponge", 5.0, 6.28}; }},
     };
     std::printf("\nCost of each optional effect (%d particles per depth, %d threads): time per step relative to the baseline\n", rows, th);

@@ -21,5 +21,6 @@ Action add_bench_command(CLI::App& app);
 Action add_reflect_command(CLI::App& app);
 Action add_study_command(CLI::App& app);
 Action add_preview_command(CLI::App& app);
+Action add_presets_command(CLI::App& app);
 
 }  // namespace cli

@@ -72,7 +72,10 @@ Action add_run_command(CLI::App& app) {
   run->add_option("--out", args->out, "Output directory");
   run->add_option("--resume", args->resume, "Continue the stopped run in DIR from DIR/checkpoint.bin (same scene, overrides and options)");
   run->add_option("--set", args->sets, "Override a scene value: section.key=value (repeatable)");
-  run->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run->add_option("--threads", args->threads,
+                  "OpenMP threads (default: all hardware threads); more than the machine's hardware threads are "
+                  "capped to that number with a warning (more would only spin); results do not depend on it")
+      ->check(CLI::Range(1, 1024));
   run->add_flag("!--no-figures", args->figures, "Do not draw gauges.png and snapshot.png");
   run->add_flag("!--no-frames", args->frames, "Do not write VTU frames");
   run->add_flag("--check", args->check, "Only check the scene and build its particles; print the counts, write nothing");
@@ -104,6 +107,12 @@ Action add_run_command(CLI::App& app) {
       std::cerr << "sphflume run: give SCENE and --out DIR (or --resume DIR)\n";
       return exit_bad_input;
     }
+    if (const int hardware = omp_get_num_procs(); args->threads > hardware) {
+      std::cerr << "sphflume: warning: --threads " << args->threads << " is more than the " << hardware
+                << " hardware threads of this machine; using " << hardware << "\n";
+      args->threads = hardware;
+    }
+    if (args->threads > 0) omp_set_num_threads(args->threads);
     fl = load_flume(args->scene, args->sets, scene_text, [&](flume::FlumeSpec& s) {
       if (!args->frames) s.output.frame_interval_s = 0;
     });
@@ -114,7 +123,6 @@ Action add_run_command(CLI::App& app) {
                 << spec.spacing_m << " m, h = " << fl->smoothing_length() << " m, c0 = " << fl->sound_speed() << " m/s\n";
       return exit_ok;
     }
-    if (args->threads > 0) omp_set_num_threads(args->threads);
     const int threads = args->threads > 0 ? args->threads : omp_get_max_threads();
     std::filesystem::create_directories(args->out);
     io::RunWriter writer(args->out, *fl, isatty(STDERR_FILENO));

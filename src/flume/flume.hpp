@@ -10,11 +10,6 @@
 
 namespace flume {
 
-// Default Lennard-Jones strength D = lj_strength_factor g d: Monaghan (1994) asks for D of
-// the order of the largest squared velocity; 5 g d (as in SPHysics for waves and dam
-// breaks) holds the bottom layer up against the weight of the column at rest.
-constexpr double lj_strength_factor = 5.0;
-
 class Flume {
  public:
   explicit Flume(const FlumeSpec& spec);

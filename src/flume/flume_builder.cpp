@@ -150,7 +150,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   // layers (spaced ws) that a fluid particle half a spacing from the surface sees a full
   // kernel support of wall behind it.
   const double support = sph::kernel_support_ratio(spec_.kernel) * h;
-  const int layers = spec_.dummy_particle_walls
+  const int layers = spec_.has<sph::DummyParticleWalls>()
                          ? std::max(1, static_cast<int>(std::ceil((support - 0.5 * dx) / ws - 1e-9)))
                          : 1;
   wall_layers_ = layers;
@@ -226,33 +226,21 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   cfg.spacing_m = dx;
   cfg.smoothing_length_m = h;
   cfg.eos.rho0 = spec_.density_kgpm3;
-  const double g = spec_.g_mps2;
+  const double g = spec_.g_mps2();
   const double v_scale = std::max(std::sqrt(g * d), piston_ ? piston_->max_speed_mps() : 0.0);
   cfg.eos.c0 = spec_.sound_speed_mps ? *spec_.sound_speed_mps : spec_.mach_factor * v_scale;
-  if (spec_.gravity) cfg.gravity = sph::Gravity{g};
-  if (spec_.artificial_viscosity) cfg.artificial_viscosity = sph::ArtificialViscosity{spec_.av_alpha, spec_.av_beta};
-  if (spec_.laminar_viscosity) cfg.laminar_viscosity = sph::LaminarViscosity{spec_.kinematic_viscosity_m2ps};
-  if (spec_.density_diffusion) {
-    sph::DensityDiffusion dd;
-    dd.delta = spec_.diffusion_delta;
-    dd.variant = spec_.diffusion_variant == "molteni_colagrossi" ? sph::DensityDiffusion::Variant::MolteniColagrossi
-                                                                  : sph::DensityDiffusion::Variant::Fourtakas;
-    dd.still_level_m = d;
-    cfg.density_diffusion = dd;
-  }
-  if (spec_.particle_shifting) cfg.shifting = sph::ParticleShifting{spec_.shifting_A, spec_.shifting_surface_threshold};
-  if (spec_.dummy_particle_walls) cfg.dummy_walls = sph::DummyParticleWalls{spec_.wall_no_slip};
-  if (spec_.lennard_jones_wall) {
-    sph::LennardJonesWall lj;
-    lj.D = spec_.lj_strength_m2ps2 ? *spec_.lj_strength_m2ps2 : lj_strength_factor * g * d;
-    lj.r0 = dx;
-    cfg.lennard_jones_wall = lj;
-  }
-  cfg.energy = spec_.energy;
+  // The listed effects with the scene's parameters; each takes its scene-dependent defaults
+  // from the flume's scales (resolve()), and the sponge comes from the absorber.
+  cfg.effects = spec_.effects;
+  const sph::FlumeScales scales{g, d, d, dx};
+  cfg.effects.for_each([&](auto& e) {
+    if constexpr (requires { e->resolve(scales); })
+      if (e) e->resolve(scales);
+  });
   if (spec_.absorber.type == "sponge")
-    cfg.sponge = sph::SpongeLayer{L - spec_.absorber.length_m, L, spec_.absorber.strength_per_s};
+    cfg.effects.set(sph::SpongeLayer{L - spec_.absorber.length_m, L, spec_.absorber.strength_per_s});
   cfg.time_step = spec_.time_step;
-  cfg.integrator = spec_.integrator == "symplectic" ? sph::Integrator::Symplectic : sph::Integrator::LeapFrog;
+  cfg.integrator = spec_.integrator;
   cfg.max_density_deviation = spec_.max_density_deviation;
   cfg.neighbour_skin_ratio = spec_.neighbour_skin;
   double ymin = 0;
@@ -296,13 +284,13 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     }
   }
   sph::FluidParticles fluid;
-  fluid.resize(water.size(), spec_.energy);
+  fluid.resize(water.size(), spec_.has<sph::EnergyEquation>());
   fluid.mass = spec_.density_kgpm3 * dx * dx;
   for (std::size_t i = 0; i < water.size(); ++i) {
     fluid.x[i] = water[i].x;
     fluid.y[i] = water[i].y;
     fluid.vx[i] = fluid.vy[i] = 0;
-    fluid.rho[i] = cfg.eos.hydrostatic_density(d - water[i].y, spec_.gravity ? g : 0.0);
+    fluid.rho[i] = cfg.eos.hydrostatic_density(d - water[i].y, spec_.has<sph::Gravity>() ? g : 0.0);
     fluid.id[i] = static_cast<std::uint32_t>(i);
   }
   if (fluid.size() == 0) throw std::invalid_argument("flume: no water particles fit the tank");
@@ -367,7 +355,7 @@ std::vector<double> Flume::probe_readings() const {
 
 Flume::Energy Flume::energy() const {
   const auto& f = solver_->fluid();
-  const double g = spec_.g_mps2;
+  const double g = spec_.g_mps2();
   // Summed in id order so the value does not depend on the cell ordering of the moment.
   std::vector<std::uint32_t> by_id(f.size());
   for (std::size_t i = 0; i < f.size(); ++i) by_id[f.id[i]] = static_cast<std::uint32_t>(i);

@@ -1,4 +1,4 @@
-// What a flume is, as plain data: the scene file is read into this (src/io/scene.cpp) and
+// What a flume is, as plain data: the scene file is read into this (src/io/scene/) and
 // the builder turns it into particles (flume_builder.cpp). SI units throughout.
 #pragma once
 #include <optional>
@@ -6,7 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "sph/solver.hpp"
+#include "base/constants.hpp"
+#include "sph/physics_config.hpp"
 
 namespace flume {
 
@@ -100,32 +101,22 @@ struct FlumeSpec {
   std::vector<ObstacleSpec> obstacles;
   std::vector<GaugeSpec> gauges;
   std::vector<ProbeSpec> probes;
-  // Physics (resolved from the preset and the scene's effect list)
+  // Physics: the preset's choices with the scene's own keys over them (src/io/presets.toml).
   sph::KernelType kernel = sph::KernelType::CubicSpline;
-  bool artificial_viscosity = true;
-  double av_alpha = 0.1, av_beta = 0.0;  // thesis preset: see README "Choices"
-  bool laminar_viscosity = false;
-  double kinematic_viscosity_m2ps = 1e-6;
-  bool density_diffusion = false;
-  double diffusion_delta = 0.1;
-  std::string diffusion_variant = "fourtakas";  // or "molteni_colagrossi"
-  bool gravity = true;
-  double g_mps2 = 9.81;
-  bool lennard_jones_wall = true;
-  std::optional<double> lj_strength_m2ps2;  // D; default 5 g depth
-  bool dummy_particle_walls = false;  // Adami et al. (2012) walls with pressure, several layers
-  bool wall_no_slip = false;          // their viscous condition; free slip by default
-  bool particle_shifting = false;     // Lind et al. (2012) with Skillen et al. (2013)'s coefficient
-  double shifting_A = 2.0, shifting_surface_threshold = 1.5;
-  bool energy = false;
+  sph::EffectSet effects;          // the listed effects with their parameters (sph/effects.hpp)
   double mach_factor = 10.0;       // c0 = mach_factor x max(sqrt(g d), paddle speed)
   std::optional<double> sound_speed_mps;  // overrides the rule above
   sph::TimeStepControl time_step;
-  std::string integrator = "leap_frog";  // or "symplectic"
+  sph::Integrator integrator = sph::Integrator::LeapFrog;
   double max_density_deviation = 0.2;
   double neighbour_skin = 0.1;     // Verlet-list skin, fraction of the kernel support (cost only)
   std::string preset = "thesis";
   OutputSpec output;
+
+  template <class E> bool has() const { return effects.has<E>(); }
+  // Gravity's acceleration: the gravity effect's, or the standard value when it is not listed
+  // (wave theory still needs one).
+  double g_mps2() const { return has<sph::Gravity>() ? effects.get<sph::Gravity>()->g : base::standard_gravity; }
 };
 
 }  // namespace flume

@@ -11,14 +11,15 @@
 
 namespace flume {
 
+// When a run samples and settles; made from a scene by schedule_of (the defaults are the
+// scene format's, FlumeSpec and OutputSpec).
 struct RunSchedule {
-  double duration_s = 0;
-  double gauge_interval_s = 0.02;
-  double energy_interval_s = 0.1;
-  double frame_interval_s = 0;  // 0: no frames
-  double settle_s = 0;          // damped settling before t = 0 (Solver::settle)
-  double settle_timescale_s = 0.05;
-  double checkpoint_interval_s = 0;  // simulated time between checkpoints; 0: none
+  double duration_s;
+  double gauge_interval_s, energy_interval_s;
+  double frame_interval_s;       // 0: no frames
+  double settle_s;               // damped settling before t = 0 (Solver::settle)
+  double settle_timescale_s;
+  double checkpoint_interval_s;  // simulated time between checkpoints; 0: none
 };
 RunSchedule schedule_of(const FlumeSpec& spec);
 

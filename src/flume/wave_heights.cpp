@@ -20,7 +20,7 @@ std::optional<SteadyWaveHeight> steady_wave_height(const FlumeSpec& spec, std::s
   if (wm.type != WavemakerSpec::Type::Piston || !wm.trajectory_csv.empty() || wm.period_s <= 0)
     return fail("not a regular piston wave");
   if (t.empty()) return fail("empty record");
-  const auto w = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2);
+  const auto w = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2());
   const double x = spec.gauges.at(k).x_m, T = wm.period_s, cg = w.group_celerity_mps;
   const double from = x / cg + wm.ramp_periods * T + T;
   const double reflected = (2.0 * spec.length_m - x) / cg;
@@ -44,7 +44,7 @@ std::optional<SteadyWaveHeight> steady_wave_height(const FlumeSpec& spec, std::s
 
 WaveDecay wave_decay(const FlumeSpec& spec, const std::vector<double>& t, const std::vector<std::vector<double>>& eta) {
   WaveDecay d;
-  const auto w = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2);
+  const auto w = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2());
   double prev_phase = 0;
   for (std::size_t k = 0; k < spec.gauges.size() && k < eta.size(); ++k) {
     const auto h = steady_wave_height(spec, k, t, eta[k]);

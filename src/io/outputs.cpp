@@ -13,6 +13,7 @@
 
 #include "flume/wave_heights.hpp"
 #include "io/checkpoint.hpp"
+#include "io/effect_json.hpp"
 #include "sph/binary_io.hpp"
 #include "io/vtu_writer.hpp"
 #include "waves/dispersion.hpp"
@@ -213,20 +214,13 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
                                     std::to_string(spec.mach_factor);
   j["density_kgpm3"] = cfg.eos.rho0;
   j["particle_mass_kgpm"] = s.fluid().mass;
-  if (cfg.artificial_viscosity)
-    j["artificial_viscosity"] = {{"alpha", cfg.artificial_viscosity->alpha}, {"beta", cfg.artificial_viscosity->beta},
-                                 {"eta2_over_h2", 0.01}};
-  if (cfg.laminar_viscosity) j["laminar_viscosity"] = {{"kinematic_viscosity_m2ps", cfg.laminar_viscosity->nu}};
-  if (cfg.density_diffusion)
-    j["density_diffusion"] = {{"delta", cfg.density_diffusion->delta},
-                              {"variant", cfg.density_diffusion->variant == sph::DensityDiffusion::Variant::Fourtakas
-                                              ? "fourtakas" : "molteni_colagrossi"}};
-  if (cfg.sponge)
-    j["sponge_layer"] = {{"x_start_m", cfg.sponge->x_start_m}, {"x_end_m", cfg.sponge->x_end_m},
-                         {"strength_per_s", cfg.sponge->sigma_max_per_s}};
-  if (cfg.lennard_jones_wall)
-    j["lennard_jones_wall"] = {{"strength_m2ps2", cfg.lennard_jones_wall->D}, {"r0_m", cfg.lennard_jones_wall->r0},
-                               {"p1", sph::LennardJonesWall::p1}, {"p2", sph::LennardJonesWall::p2}};
+  // Each listed effect's parameters as the run used them (resolved defaults included).
+  cfg.effects.for_each([&](const auto& e) {
+    if (e) {
+      json params = effect_parameters_json(*e);
+      if (!params.empty()) j[std::string(std::decay_t<decltype(*e)>::name)] = params;
+    }
+  });
   j["steps"] = r.steps;
   j["settle"] = {{"duration_s", spec.settle_s}, {"timescale_s", spec.settle_timescale_s}, {"steps", r.settle_steps}};
   j["simulated_time_s"] = s.time();
@@ -265,7 +259,7 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
     json w = {{"type", "piston"}};
     if (!wm.trajectory_csv.empty()) w["trajectory_csv"] = wm.trajectory_csv;
     if (wm.period_s > 0) {
-      const auto lw = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2);
+      const auto lw = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2());
       w["period_s"] = wm.period_s;
       w["wavelength_m"] = lw.wavelength_m;
       w["kh"] = lw.kh;

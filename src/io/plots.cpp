@@ -30,7 +30,7 @@ std::string figure_output(const std::string& stem, const std::string& ext, int w
 double linear_theory_elevation(const flume::FlumeSpec& spec, double x, double t) {
   const auto& wm = spec.wavemaker;
   if (wm.type != flume::WavemakerSpec::Type::Piston || !wm.trajectory_csv.empty() || wm.period_s <= 0) return 0.0;
-  const auto w = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2);
+  const auto w = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2());
   const double H = wm.stroke_m * waves::piston_height_over_stroke(w.kh);
   const double tau = t - x / w.group_celerity_mps;  // time since the wave front passed
   if (tau <= 0) return 0.0;
@@ -79,7 +79,7 @@ void plot_snapshot(const std::string& dir, const flume::Flume& fl, const std::st
   const auto& spec = fl.spec();
   double x1 = spec.length_m + spec.spacing_m;
   if (spec.wavemaker.period_s > 0) {
-    const auto lw = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2);
+    const auto lw = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2());
     x1 = std::min(x1, 2.5 * lw.wavelength_m);
   }
   if (x_max_m > 0) x1 = x_max_m;

@@ -103,7 +103,7 @@ PreviewFacts draw_preview(const flume::Flume& fl, const std::string& file) {
     }
   if (spec.wavemaker.type == flume::WavemakerSpec::Type::Piston && spec.wavemaker.period_s > 0 &&
       spec.wavemaker.signal == flume::WavemakerSpec::Signal::Regular)
-    facts.wavelength_m = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2).wavelength_m;
+    facts.wavelength_m = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2()).wavelength_m;
 
   // Neighbours of the fluid particle nearest mid-depth in the middle of the water.
   const double cx0 = spec.column_m ? spec.column_m->first : 0.0, cx1 = spec.column_m ? spec.column_m->second : L;

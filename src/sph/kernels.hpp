@@ -3,7 +3,9 @@
 // The *_inside forms drop the branches for 0 < r < support, so the pair loops vectorise.
 #pragma once
 #include <cmath>
+#include <type_traits>
 #include <numbers>
+#include <string>
 #include <string_view>
 
 namespace sph {
@@ -88,5 +90,25 @@ struct WendlandC2 {
     return sigma * t2 * t2 * (2.0 * q + 1.0);
   }
 };
+
+// The kernel a scene chose, and the one place where that choice becomes a type: fn is called
+// with the kernel object of smoothing length h, so each pass is compiled once per kernel.
+enum class KernelType { CubicSpline, Gaussian, WendlandC2 };
+
+template <class Fn>
+decltype(auto) with_kernel(KernelType k, double h, Fn&& fn) {
+  switch (k) {
+    case KernelType::Gaussian: return fn(Gaussian(h));
+    case KernelType::WendlandC2: return fn(WendlandC2(h));
+    case KernelType::CubicSpline: break;
+  }
+  return fn(CubicSpline(h));
+}
+inline std::string kernel_name(KernelType k) {
+  return with_kernel(k, 1.0, [](const auto& W) { return std::string(W.name); });
+}
+inline double kernel_support_ratio(KernelType k) {
+  return with_kernel(k, 1.0, [](const auto& W) { return std::decay_t<decltype(W)>::support_ratio; });
+}
 
 }  // namespace sph

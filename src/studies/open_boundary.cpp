@@ -56,7 +56,7 @@ AbsorberOutcome analyse_absorber(const CaseResult& r) {
   if (!r.run.health.ok) { o.why = r.run.health.detail; return o; }
   const auto& s = r.spec;
   const double T = s.wavemaker.period_s;
-  const auto w = waves::dispersion(s.depth_m, T, s.g_mps2);
+  const auto w = waves::dispersion(s.depth_m, T, s.g_mps2());
   const double L = w.wavelength_m, cg = w.group_celerity_mps, ramp = s.wavemaker.ramp_periods * T;
   const double xs = zone_start_L * L, xend = s.length_m;
   const std::size_t nu = upstream_L.size();
@@ -83,7 +83,7 @@ AbsorberOutcome analyse_absorber(const CaseResult& r) {
   std::vector<std::vector<double>> rec;
   std::vector<double> pos;
   for (std::size_t k = nu; k < nu + separation_L.size(); ++k) { rec.push_back(r.eta[k]); pos.push_back(s.gauges[k].x_m); }
-  const auto mf = waves::separate_reflection(r.t, rec, pos, T, s.depth_m, t_from, t_to, waves::ReflectionMethod::MansardFunke, s.g_mps2);
+  const auto mf = waves::separate_reflection(r.t, rec, pos, T, s.depth_m, t_from, t_to, waves::ReflectionMethod::MansardFunke, s.g_mps2());
   o.Kr = mf.Kr;
   const double xc = (pos.front() + pos.back()) / 2;
   o.Kr_corrected = mf.Kr * std::exp(2 * kappa * (xs - xc));

@@ -172,7 +172,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
       if (sc.kind == Kind::front || sc.kind == Kind::pressure) {
         const auto& s = r.spec;
         const double area = (s.column_m->second - s.column_m->first) * s.depth_m;
-        stake = s.density_kgpm3 * s.g_mps2 * area * 0.5 * (s.depth_m - area / s.length_m);
+        stake = s.density_kgpm3 * s.g_mps2() * area * 0.5 * (s.depth_m - area / s.length_m);
         c.energy_note = "E(t) - E(0) over the potential energy the column releases";
       } else {
         stake = *std::max_element(r.wall_work.begin(), r.wall_work.end());
@@ -211,7 +211,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
           if (r.t[i] >= from) { sum += eta[i]; ++n; hi = std::max(hi, eta[i]); lo = std::min(lo, eta[i]); }
       c.mean_level_m = n ? sum / n : NAN;
       // Against the paddle's wave: Biesel's height for its stroke.
-      const auto lw = waves::dispersion(r.spec.depth_m, T, r.spec.g_mps2);
+      const auto lw = waves::dispersion(r.spec.depth_m, T, r.spec.g_mps2());
       c.wave_height_m = r.spec.wavemaker.stroke_m * waves::piston_height_over_stroke(lw.kh);
       c.range_m = hi - lo;
     }
@@ -255,7 +255,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
     const auto& r = res[k];
     const double a = r.spec.column_m->second, dx = r.spec.spacing_m;
     Front f{presets[which[k].second].name, {}, {}, a, NAN};
-    const double scale = std::sqrt(2 * r.spec.g_mps2 / a);
+    const double scale = std::sqrt(2 * r.spec.g_mps2() / a);
     for (std::size_t i = 0; i < r.t.size(); ++i) {
       // The front is the last particle's centre plus half a spacing (the volume it stands for).
       f.T.push_back(r.t[i] * scale);
@@ -319,7 +319,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
   for (std::size_t k = 0; k < res.size(); ++k) {
     if (cases[which[k].first].kind != Kind::pressure || !res[k].run.health.ok || res[k].probe.size() < 3) continue;
     const auto& r = res[k];
-    const double H = r.spec.depth_m, g = r.spec.g_mps2, rho_gH = r.spec.density_kgpm3 * g * H, T = std::sqrt(H / g);
+    const double H = r.spec.depth_m, g = r.spec.g_mps2(), rho_gH = r.spec.density_kgpm3 * g * H, T = std::sqrt(H / g);
     Pressure p{presets[which[k].second].name, {}, {}, 0, 0, NAN};
     for (std::size_t i = 0; i < r.t.size(); ++i) {
       p.tt.push_back(r.t[i] / T);

@@ -66,7 +66,7 @@ Verdict run_validation(const std::string& dir, Form form, const SweepOptions& sw
     const auto g = compare_with_theory(r);
     records.push_back(record_of("validation", r, g));
     v.particle_steps += r.particle_steps;
-    const auto w = waves::dispersion(r.spec.depth_m, r.spec.wavemaker.period_s, r.spec.g_mps2);
+    const auto w = waves::dispersion(r.spec.depth_m, r.spec.wavemaker.period_s, r.spec.g_mps2());
     const double ursell = waves::ursell_number(g.front().biesel_m, w.wavelength_m, r.spec.depth_m);
     const bool stokes_valid = ursell < stokes_ursell_limit;
     std::ostringstream stem;

@@ -81,7 +81,7 @@ Verdict run_profiles(const std::string& dir, Form form, const SweepOptions& swee
       std::vector<std::string> sets = preset_sets;
       return io::load_scene(thesis_case_scene(c), sets);
     }();
-    const auto w = waves::dispersion(spec0.depth_m, spec0.wavemaker.period_s, spec0.g_mps2);
+    const auto w = waves::dispersion(spec0.depth_m, spec0.wavemaker.period_s, spec0.g_mps2());
     const double T = spec0.wavemaker.period_s, L = w.wavelength_m;
     const double x_end = spec0.length_m - spec0.absorber.length_m;  // the sponge's start
     // Steady from the paddle to the sponge once the front has passed it and one period more.
@@ -203,7 +203,7 @@ Verdict run_snapshots(const std::string& dir, Form form, const SweepOptions& swe
     if (std::abs(t - whole) > 1e-6 || whole < 4 || whole > 18) return;
     std::ostringstream name;
     name << "snapshot_t" << (whole < 10 ? "0" : "") << whole;
-    const double L = waves::dispersion(fl.spec().depth_m, fl.spec().wavemaker.period_s, fl.spec().g_mps2).wavelength_m;
+    const double L = waves::dispersion(fl.spec().depth_m, fl.spec().wavemaker.period_s, fl.spec().g_mps2()).wavelength_m;
     io::plot_snapshot(dir, fl, name.str(), 2.5 * L);
     stems.push_back(name.str());
     const std::string vtu = name.str() + ".vtu";
@@ -216,7 +216,7 @@ Verdict run_snapshots(const std::string& dir, Form form, const SweepOptions& swe
   io::write_pvd(dir + "/frames/snapshots.pvd", written);
   v.particle_steps = r.particle_steps;
   const auto& s = r.spec;
-  const auto w = waves::dispersion(s.depth_m, s.wavemaker.period_s, s.g_mps2);
+  const auto w = waves::dispersion(s.depth_m, s.wavemaker.period_s, s.g_mps2());
   const double a = 0.5 * s.wavemaker.stroke_m * waves::piston_height_over_stroke(w.kh);
   const double u_surface = a * w.omega / std::tanh(w.kh), u_paddle = 0.5 * s.wavemaker.stroke_m * w.omega;
   const double bound = 2 * std::max(u_surface, u_paddle);

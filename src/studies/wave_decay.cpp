@@ -94,7 +94,7 @@ Verdict run_wave_decay(const std::string& dir, Form form, const SweepOptions& sw
   std::vector<Decay> dec;
   for (const auto& r : res) dec.push_back(analyse(r));
   const auto& spec = res.front().spec;
-  const auto w = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2);
+  const auto w = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2());
   const double HB = *spec.wavemaker.height_m;
 
   Verdict v;

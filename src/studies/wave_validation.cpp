@@ -24,7 +24,7 @@ struct Wave {
   waves::LinearWave w;
   double a, depth;
   explicit Wave(const flume::FlumeSpec& s)
-      : w(waves::dispersion(s.depth_m, s.wavemaker.period_s, s.g_mps2)),
+      : w(waves::dispersion(s.depth_m, s.wavemaker.period_s, s.g_mps2())),
         a(0.5 * s.wavemaker.stroke_m * waves::piston_height_over_stroke(w.kh)),
         depth(s.depth_m) {}
   double linear(double x, double t) const { return a * std::cos(w.k * x - w.omega * t); }

@@ -2,9 +2,11 @@
 #pragma once
 #include <vector>
 
+#include "base/constants.hpp"
+
 namespace waves {
 
-constexpr double standard_gravity = 9.81;  // [m/s^2], the value used throughout sphflume
+constexpr double standard_gravity = base::standard_gravity;  // [m/s^2] (src/base/constants.hpp)
 
 struct LinearWave {
   double period_s, depth_m, omega;   // [s], [m], [rad/s]

@@ -52,7 +52,7 @@ static double check_still_tank(flume::Flume& fl) {
   Watch w;
   const auto res = flume::run(fl, flume::schedule_of(spec), w);
   BOOST_REQUIRE_MESSAGE(res.health.ok, res.health.detail);
-  const double g = spec.g_mps2, d = spec.depth_m, dx = spec.spacing_m;
+  const double g = spec.g_mps2(), d = spec.depth_m, dx = spec.spacing_m;
   const double limit = 0.01 * std::sqrt(g * d);
   BOOST_TEST_MESSAGE("max speed over 5 s " << w.max_speed << " m/s, limit " << limit);
   BOOST_TEST(w.max_speed < limit, "max speed " << w.max_speed << " m/s, limit " << limit);
@@ -103,12 +103,12 @@ BOOST_AUTO_TEST_CASE(still_water_stays_still_for_five_seconds) {
 // dx/2), on the bed away from the end walls and on the end walls deeper than the support.
 BOOST_AUTO_TEST_CASE(modern_preset_still_tank_and_hydrostatic_wall_pressure) {
   const auto spec = io::parse_scene(scene, "still_tank.toml", {"scene.preset=\"modern\""});
-  BOOST_REQUIRE(spec.dummy_particle_walls && !spec.lennard_jones_wall);
+  BOOST_REQUIRE(spec.has<sph::DummyParticleWalls>() && !spec.has<sph::LennardJonesWall>());
   flume::Flume fl(spec);
   BOOST_TEST(fl.wall_layers() >= 3);
   const double surface = check_still_tank(fl);
   const auto& w = fl.solver().walls();
-  const double top = spec.depth_m + surface, rho0 = spec.density_kgpm3, g = spec.g_mps2, L = spec.length_m;
+  const double top = spec.depth_m + surface, rho0 = spec.density_kgpm3, g = spec.g_mps2(), L = spec.length_m;
   // A layer at exactly the reach (the fourth, 3.5 dx behind the surface with support 4 dx)
   // sees the first fluid row at the support's edge, where the kernel weight is zero up to
   // rounding: the quarter-spacing margin keeps it out whatever the rounding (no FMA, say).

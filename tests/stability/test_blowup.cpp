@@ -41,7 +41,7 @@ struct Block {
     cfg.spacing_m = dx;
     cfg.smoothing_length_m = 1.2 * dx;
     cfg.eos.c0 = 10.0;
-    cfg.artificial_viscosity = sph::ArtificialViscosity{0.1, 0.0};
+    cfg.effects.set(sph::ArtificialViscosity{0.1, 0.0});
     cfg.domain = {-0.1, -0.1, 0.5, 0.3};
   }
   // Steps until the health check fails (or max_steps); returns the solver's final health.

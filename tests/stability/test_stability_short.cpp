@@ -44,7 +44,7 @@ BOOST_AUTO_TEST_CASE(dam_break_and_hard_waves_stay_stable) {
   const auto& d = res[0];
   const auto& s = d.spec;
   const double area = (s.column_m->second - s.column_m->first) * s.depth_m;
-  const double stake = s.density_kgpm3 * s.g_mps2 * area * 0.5 * (s.depth_m - area / s.length_m);
+  const double stake = s.density_kgpm3 * s.g_mps2() * area * 0.5 * (s.depth_m - area / s.length_m);
   double rise = 0;
   for (double e : d.energy) rise = std::max(rise, e - d.energy.front());
   BOOST_TEST(rise <= 0.01 * stake, "energy rose by " << rise << " J/m, stake " << stake << " J/m");

@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(laminar_viscosity_gives_nu_laplacian) {
   cfg.spacing_m = dx;
   cfg.smoothing_length_m = h;
   cfg.eos.c0 = 10.0;
-  cfg.laminar_viscosity = sph::LaminarViscosity{nu};
+  cfg.effects.set(sph::LaminarViscosity{nu});
   cfg.domain = {-0.1, -0.1, 0.5, 0.5};
   const sph::Solver s(cfg, f, sph::WallParticles{}, {});
   const auto& g = s.fluid();
@@ -93,7 +93,8 @@ BOOST_AUTO_TEST_CASE(sponge_relaxes_velocity_only_in_its_zone) {
   cfg.spacing_m = dx;
   cfg.smoothing_length_m = 1.2 * dx;
   cfg.eos.c0 = 10.0;
-  cfg.sponge = sph::SpongeLayer{1.0, 2.0, 5.0};
+  const sph::SpongeLayer sponge{1.0, 2.0, 5.0};
+  cfg.effects.set(sponge);
   cfg.domain = {-0.5, -0.5, 3.0, 1.0};
   sph::Solver s(cfg, f, sph::WallParticles{}, {});
   s.step();
@@ -101,14 +102,14 @@ BOOST_AUTO_TEST_CASE(sponge_relaxes_velocity_only_in_its_zone) {
   const auto& g = s.fluid();
   int in_zone = 0;
   for (std::size_t k = 0; k < g.size(); ++k) {
-    const double expect = 0.1 * std::exp(-dt * cfg.sponge->sigma(g.x[k]));
+    const double expect = 0.1 * std::exp(-dt * sponge.sigma(g.x[k]));
     BOOST_TEST(std::abs(g.vx[k] - expect) < 1e-12, "x " << g.x[k] << ": vx " << g.vx[k] << " vs " << expect);
     in_zone += g.x[k] > 1.0;
   }
   BOOST_TEST(in_zone > 100);
-  BOOST_TEST(cfg.sponge->sigma(1.0) == 0.0);
-  BOOST_TEST(cfg.sponge->sigma(2.0) == 5.0);
-  BOOST_TEST(std::abs(cfg.sponge->sigma(1.5) - 2.5) < 1e-12);
+  BOOST_TEST(sponge.sigma(1.0) == 0.0);
+  BOOST_TEST(sponge.sigma(2.0) == 5.0);
+  BOOST_TEST(std::abs(sponge.sigma(1.5) - 2.5) < 1e-12);
 }
 
 BOOST_AUTO_TEST_CASE(shifting_moves_a_displaced_particle_back_and_leaves_the_rest) {
@@ -138,7 +139,7 @@ BOOST_AUTO_TEST_CASE(shifting_moves_a_displaced_particle_back_and_leaves_the_res
   cfg.domain = {-0.5, -0.5, 1.5, 1.5};
   auto after_one_step = [&](bool shifting) {
     sph::PhysicsConfig c = cfg;
-    if (shifting) c.shifting = sph::ParticleShifting{};
+    if (shifting) c.effects.set(sph::ParticleShifting{});
     sph::Solver s(c, f, sph::WallParticles{}, {});
     s.step();
     std::vector<double> x(f.size()), y(f.size());

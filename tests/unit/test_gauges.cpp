@@ -35,7 +35,7 @@ BOOST_AUTO_TEST_CASE(still_water_reads_zero_within_a_tenth_of_dx) {
         BOOST_TEST(v[0] == 0.0);
         BOOST_TEST(v[1] == 0.0);
         // The lattice starts at hydrostatic density: the probe reads rho0 g (d - y) to 1 %.
-        const double p_hydro = spec.density_kgpm3 * spec.g_mps2 * (spec.depth_m - 0.2);
+        const double p_hydro = spec.density_kgpm3 * spec.g_mps2() * (spec.depth_m - 0.2);
         BOOST_TEST(std::abs(v[2] / p_hydro - 1.0) < 0.01, "p = " << v[2] << " Pa vs " << p_hydro);
       }
 }

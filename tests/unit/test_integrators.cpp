@@ -31,8 +31,8 @@ double max_energy_error(sph::Integrator integ, double dt, double duration, doubl
   cfg.spacing_m = 0.05;
   cfg.smoothing_length_m = 0.06;
   cfg.eos.c0 = 1.0;
-  cfg.gravity = sph::Gravity{g};
-  cfg.lennard_jones_wall = sph::LennardJonesWall{D, r0};
+  cfg.effects.set(sph::Gravity{g});
+  cfg.effects.set(sph::LennardJonesWall{D, r0});
   cfg.integrator = integ;
   cfg.domain = {-2, -1, 2, 2};
   sph::Solver s(cfg, f, w, {});

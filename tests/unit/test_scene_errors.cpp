@@ -116,7 +116,7 @@ BOOST_AUTO_TEST_CASE(the_good_scene_parses) {
   const auto s = io::parse_scene(good, "good.toml");
   BOOST_TEST(s.gauges.size() == 1u);
   BOOST_TEST(s.spacing_m == 0.5 / 8);
-  BOOST_TEST(s.av_alpha == 0.05);
+  BOOST_TEST(s.effects.get<sph::ArtificialViscosity>()->alpha == 0.05);
 }
 
 BOOST_AUTO_TEST_CASE(each_malformed_scene_names_file_line_and_key) {

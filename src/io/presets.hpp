@@ -1,0 +1,14 @@
+// The presets (src/io/presets.toml, compiled in): named defaults of a scene's physics.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace io {
+
+// The presets file as written.
+std::string_view presets_toml();
+// The presets' names, in the file's order.
+std::vector<std::string> preset_names();
+
+}  // namespace io

@@ -1,0 +1,37 @@
+// parse_scene: the sections of a scene file in the order each needs the one before.
+#include "io/scene/reader.hpp"
+
+namespace io {
+
+SceneError::SceneError(const std::string& f, long l, const std::string& k, const std::string& m)
+    : std::runtime_error(f + ":" + std::to_string(l) + ": " + (k.empty() ? "" : "key '" + k + "': ") + m),
+      file(f), key(k), line(l) {}
+
+flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
+                             const std::vector<std::string>& overrides) {
+  toml::table root = scene::parse_toml(text, file);
+  for (const auto& ov : overrides) scene::apply_override(root, ov, file);
+  flume::FlumeSpec s;
+  s.source = file;
+  scene::Reader top(root, "", file, 1);
+  scene::Context c{file, top, std::nullopt};
+  scene::read_scene_section(c, s);
+  scene::apply_preset(root, s.preset);  // the preset's defaults under the scene's own keys
+  scene::read_fluid(c, s);
+  scene::read_resolution(c, s);
+  scene::read_wavemaker(c, s);
+  scene::read_tank(c, s);
+  scene::read_absorber(c, s);
+  scene::read_obstacles(c, s);
+  scene::read_gauges_and_probes(c, s);
+  scene::read_physics(c, s);
+  scene::read_output(c, s);
+  top.finish();
+  return s;
+}
+
+flume::FlumeSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scene(read_scene_text(path), path, overrides);
+}
+
+}  // namespace io

@@ -1,0 +1,236 @@
+// The tank's sections of a scene: [scene], [fluid], [resolution], [tank], [absorber],
+// [[obstacle]], [[gauge]], [[probe]], [output] (docs/scene-format.md).
+#include <numbers>
+
+#include "io/presets.hpp"
+#include "io/scene/reader.hpp"
+
+namespace io::scene {
+
+namespace {
+double parse_gauge_x(const toml::node& n, const std::string& file, const std::string& key,
+                     const std::optional<waves::LinearWave>& wave, std::string& text) {
+  if (n.is_number()) {
+    const double v = n.value<double>().value();
+    if (!std::isfinite(v)) throw SceneError(file, line_of(n), key, "must be finite");
+    text = std::to_string(v);
+    return v;
+  }
+  if (!n.is_string()) throw SceneError(file, line_of(n), key, "must be metres (a number) or wavelengths (\"1.5L\")");
+  text = n.as_string()->get();
+  if (text.empty() || (text.back() != 'L' && text.back() != 'l'))
+    throw SceneError(file, line_of(n), key, "= \"" + text + "\": a string must be a number of wavelengths like \"1.5L\"");
+  double f = 0;
+  try {
+    std::size_t used = 0;
+    f = std::stod(text.substr(0, text.size() - 1), &used);
+    if (used != text.size() - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw SceneError(file, line_of(n), key, "= \"" + text + "\" is not a number of wavelengths like \"1.5L\"");
+  }
+  if (!wave) throw SceneError(file, line_of(n), key, "wavelengths need a wavemaker with a period_s");
+  return f * wave->wavelength_m;
+}
+}  // namespace
+
+void read_scene_section(Context& c, flume::FlumeSpec& s) {
+  Reader scene = c.section("scene");
+  s.name = scene.string("name", std::nullopt);
+  s.duration_s = scene.number("duration_s", std::nullopt, 0, 1e6, true);
+  s.preset = scene.string("preset", "thesis", preset_names());
+  s.settle_s = scene.number("settle_s", s.settle_s, 0, 1e4);
+  s.settle_timescale_s = scene.number("settle_timescale_s", s.settle_timescale_s, 0, 1e3, true);
+  scene.finish();
+}
+
+void read_fluid(Context& c, flume::FlumeSpec& s) {
+  Reader fluid = c.section("fluid");
+  s.depth_m = fluid.number("depth_m", std::nullopt, 0, 1e3, true);
+  s.density_kgpm3 = fluid.number("density_kgpm3", 1000.0, 0, 1e5, true);
+  s.arrangement = fluid.string("arrangement", s.arrangement, {"staggered", "square"});
+  if (const toml::node* cn = fluid.node("column_m")) {
+    c.column_line = line_of(*cn);
+    const toml::array* a = cn->as_array();
+    if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
+      fluid.fail("column_m", "must be [x_start_m, x_end_m], two numbers");
+    const double x0 = (*a)[0].value<double>().value(), x1 = (*a)[1].value<double>().value();
+    if (!std::isfinite(x0) || !std::isfinite(x1) || !(x0 >= 0) || !(x1 > x0))
+      fluid.fail("column_m", "needs 0 <= x_start_m < x_end_m, finite");
+    s.column_m = {x0, x1};
+  }
+  fluid.finish();
+}
+
+void read_resolution(Context& c, flume::FlumeSpec& s) {
+  const std::string& file = c.file;
+  Reader res = c.section("resolution");
+  c.resolution_line = res.line();
+  const bool by_count = res.has("particles_per_depth"), by_spacing = res.has("spacing_m");
+  if (by_count == by_spacing)
+    throw SceneError(file, res.line(), "resolution", "give exactly one of particles_per_depth and spacing_m");
+  if (by_count) s.spacing_m = s.depth_m / static_cast<double>(res.integer("particles_per_depth", std::nullopt, 2, 100000));
+  else s.spacing_m = res.number("spacing_m", std::nullopt, 0, s.depth_m / 2, true);
+  s.smoothing_ratio = res.number("smoothing_ratio", s.smoothing_ratio, 0.5, 3.0);
+  res.finish();
+}
+
+void read_tank(Context& c, flume::FlumeSpec& s) {
+  const std::string& file = c.file;
+  Reader tank = c.section("tank");
+  s.length_m = tank.number("length_m", std::nullopt, 0, 1e5, true);
+  s.wall_height_m = tank.number("wall_height_m", 1.5 * s.depth_m, 0, 1e4, true);
+  if (s.wall_height_m <= s.depth_m) tank.fail("wall_height_m", "must be above the still-water depth");
+  s.wall_spacing_ratio = tank.number("wall_spacing_ratio", s.wall_spacing_ratio, 0.2, 1.0);
+  s.bed = tank.points("bed_m");
+  for (std::size_t k = 1; k < s.bed.size(); ++k)
+    if (s.bed[k].x <= s.bed[k - 1].x) tank.fail("bed_m", "bed points must have increasing x");
+  for (const auto& p : s.bed)
+    if (p.y >= s.depth_m) tank.fail("bed_m", "the bed must stay below the still-water level");
+  tank.finish();
+  if (s.column_m) {
+    if (s.column_m->second > s.length_m)
+      throw SceneError(file, c.column_line, "fluid.column_m", "the column must end inside the tank (length_m = " +
+                       std::to_string(s.length_m) + " m)");
+    if (s.column_m->second - s.column_m->first < 2 * s.spacing_m)
+      throw SceneError(file, c.column_line, "fluid.column_m", "the column must be at least two particle spacings wide");
+  }
+  if (s.wavemaker.type == flume::WavemakerSpec::Type::Piston) {
+    double travel = 0.5 * s.wavemaker.stroke_m;
+    for (double x : s.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
+    if (travel > 0.25 * s.length_m)
+      throw SceneError(file, c.wavemaker_line, "wavemaker.stroke_m", "the paddle travel (" + std::to_string(travel) +
+                       " m) exceeds a quarter of the tank length");
+  }
+  const double cells = (s.length_m / s.spacing_m) * (s.wall_height_m / s.spacing_m);
+  if (cells > static_cast<double>(max_particles))
+    throw SceneError(file, c.resolution_line, "resolution", "about " + std::to_string(static_cast<long>(cells)) +
+                     " particles would not fit in memory (limit " + std::to_string(max_particles) + ")");
+}
+
+void read_absorber(Context& c, flume::FlumeSpec& s) {
+  const std::string& file = c.file;
+  Reader& top = c.top;
+  if (const toml::table* at = top.table("absorber")) {
+    Reader ab(*at, "absorber", file, line_of(*at));
+    s.absorber.type = ab.string("type", std::nullopt, {"none", "sponge", "vertical_plates", "horizontal_plates", "lattice"});
+    if (s.absorber.is_structure()) {
+      s.absorber.length_m = ab.number("length_m", std::nullopt, 0, 0.9 * s.length_m, true);
+      s.absorber.spacing = static_cast<int>(ab.integer("spacing", 3, 2, 100));
+      s.absorber.start_m = ab.number("start_m", s.length_m - s.absorber.length_m, 0.1 * s.length_m, s.length_m);
+      if (s.absorber.start_m + s.absorber.length_m > s.length_m * (1 + 1e-12))
+        ab.fail("length_m", "the structure zone [start_m, start_m + length_m] must end inside the tank (at most " +
+                                std::to_string(s.length_m) + " m)");
+    }
+    if (s.absorber.type == "sponge") {
+      s.absorber.length_m = ab.number("length_m", std::nullopt, 0, 0.5 * s.length_m, true);
+      const double w = s.wavemaker.period_s > 0 ? 2.0 * std::numbers::pi / s.wavemaker.period_s : 0.0;
+      s.absorber.strength_per_s = ab.number("strength_per_s", w > 0 ? std::optional<double>(2.0 * w) : std::nullopt, 0, 1e4, true);
+    }
+    ab.finish();
+  }
+}
+
+void read_obstacles(Context& c, flume::FlumeSpec& s) {
+  const std::string& file = c.file;
+  Reader& top = c.top;
+  if (const toml::node* on = top.node("obstacle")) {
+    const toml::array* arr = on->as_array();
+    // An empty array (--set obstacle=[]) removes the scene's obstacles: the empty flume.
+    if (!arr || (!arr->empty() && !arr->is_array_of_tables()))
+      throw SceneError(file, line_of(*on), "obstacle", "must be [[obstacle]] tables");
+    int idx = 0;
+    for (const toml::node& e : *arr) {
+      Reader o(*e.as_table(), "obstacle[" + std::to_string(idx) + "]", file, line_of(e));
+      flume::ObstacleSpec ob;
+      ob.name = o.string("name", "obstacle" + std::to_string(idx));
+      if (o.has("polygon_m")) {
+        ob.polygon = o.points("polygon_m");
+        for (const char* k : {"x_m", "width_m", "height_m"})
+          if (e.as_table()->contains(k)) o.fail(k, "cannot be combined with polygon_m");
+        if (ob.polygon.size() < 3) o.fail("polygon_m", "needs at least three points");
+      } else {
+        const double x = o.number("x_m", std::nullopt), w = o.number("width_m", std::nullopt, 0, inf, true);
+        const double hgt = o.number("height_m", std::nullopt, 0, inf, true);
+        // A rectangle standing on the bed: sunk 2 dx into it so no water fits underneath.
+        const double base = std::min(0.0, std::min(
+            s.bed.empty() ? 0.0 : s.bed.front().y, s.bed.empty() ? 0.0 : s.bed.back().y)) - 2 * s.spacing_m;
+        ob.polygon = {{x, base}, {x + w, base}, {x + w, hgt}, {x, hgt}};
+      }
+      for (const auto& p : ob.polygon)
+        if (p.x <= 0 || p.x >= s.length_m || p.y >= s.wall_height_m)
+          throw SceneError(file, o.line(), o.full(o.has("polygon_m") ? "polygon_m" : "x_m"),
+                           "the obstacle must lie inside the tank (0 < x < length_m, below wall_height_m)");
+      double minx = inf, maxx = -inf;
+      for (const auto& p : ob.polygon) { minx = std::min(minx, p.x); maxx = std::max(maxx, p.x); }
+      if (maxx - minx < 2 * s.spacing_m)
+        throw SceneError(file, o.line(), o.full("width_m"), "the obstacle is narrower than two particle spacings");
+      for (const auto& prev : s.obstacles) {
+        double pminx = inf, pmaxx = -inf;
+        for (const auto& p : prev.polygon) { pminx = std::min(pminx, p.x); pmaxx = std::max(pmaxx, p.x); }
+        if (minx < pmaxx + s.spacing_m && pminx < maxx + s.spacing_m)
+          throw SceneError(file, o.line(), o.full("x_m"), "overlaps obstacle \"" + prev.name + "\"");
+      }
+      o.finish();
+      s.obstacles.push_back(ob);
+      ++idx;
+    }
+  }
+}
+
+void read_gauges_and_probes(Context& c, flume::FlumeSpec& s) {
+  const std::string& file = c.file;
+  Reader& top = c.top;
+  const auto& wave = c.wave;
+  auto read_list = [&](const char* key, auto&& fn) {
+    if (const toml::node* n = top.node(key)) {
+      const toml::array* arr = n->as_array();
+      if (!arr || !arr->is_array_of_tables())
+        throw SceneError(file, line_of(*n), key, std::string("must be [[") + key + "] tables");
+      int idx = 0;
+      for (const toml::node& e : *arr) {
+        Reader r(*e.as_table(), std::string(key) + "[" + std::to_string(idx) + "]", file, line_of(e));
+        fn(r, idx++);
+        r.finish();
+      }
+    }
+  };
+  std::set<std::string> names;
+  read_list("gauge", [&](Reader& r, int idx) {
+    flume::GaugeSpec g;
+    g.name = r.string("name", "g" + std::to_string(idx + 1));
+    if (g.name.empty() || g.name.find_first_of(",\"\n ") != std::string::npos)
+      r.fail("name", "a gauge name must be non-empty without commas, quotes or spaces");
+    if (!names.insert(g.name).second) r.fail("name", "duplicate gauge name \"" + g.name + "\"");
+    const toml::node* xn = r.node("x");
+    if (!xn) throw SceneError(file, r.line(), r.full("x"), "is required: metres, or wavelengths like \"1.5L\"");
+    g.x_m = parse_gauge_x(*xn, file, r.full("x"), wave, g.x_text);
+    if (g.x_m <= 0 || g.x_m >= s.length_m)
+      r.fail("x", "gauge at x = " + std::to_string(g.x_m) + " m lies outside the tank (0, " + std::to_string(s.length_m) + ")");
+    s.gauges.push_back(g);
+  });
+  read_list("probe", [&](Reader& r, int idx) {
+    flume::ProbeSpec p;
+    p.name = r.string("name", "p" + std::to_string(idx + 1));
+    if (p.name.empty() || p.name.find_first_of(",\"\n ") != std::string::npos)
+      r.fail("name", "a probe name must be non-empty without commas, quotes or spaces");
+    p.x_m = r.number("x_m", std::nullopt, 0, s.length_m, true);
+    p.y_m = r.number("y_m", std::nullopt, -inf, s.wall_height_m);
+    s.probes.push_back(p);
+  });
+}
+
+void read_output(Context& c, flume::FlumeSpec& s) {
+  const std::string& file = c.file;
+  Reader& top = c.top;
+  if (const toml::table* ot = top.table("output")) {
+    Reader o(*ot, "output", file, line_of(*ot));
+    s.output.gauge_interval_s = o.number("gauge_interval_s", s.output.gauge_interval_s, 0, s.duration_s, true);
+    s.output.energy_interval_s = o.number("energy_interval_s", s.output.energy_interval_s, 0, s.duration_s, true);
+    s.output.frame_interval_s = o.number("frame_interval_s", s.output.frame_interval_s, 0, 1e6);
+    s.output.checkpoint_interval_s = o.number("checkpoint_interval_s", s.output.checkpoint_interval_s, 0, 1e6);
+    o.finish();
+  }
+  top.finish();
+}
+
+}  // namespace io::scene

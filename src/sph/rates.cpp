@@ -1,0 +1,105 @@
+// The rates at one evaluation level: the equation of state, the pair passes with the pair
+// terms of the listed effects (fluid-fluid, the energy equation, the walls), gravity, and the
+// quantities the time-step bound (time_step.hpp) needs.
+#include <algorithm>
+#include <cmath>
+
+#include "sph/solver.hpp"
+
+namespace sph {
+
+void Solver::compute_rates(const std::vector<double>& vx, const std::vector<double>& vy,
+                           const std::vector<double>& rho) {
+  auto& f = fluid_;
+  const std::size_t n = f.size();
+  const TaitEOS& eos = config_.eos;
+  // Equation of state at the evaluation level.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.p[i] = eos.pressure(rho[i]);
+    f.p_over_rho2[i] = f.p[i] / (rho[i] * rho[i]);
+    f.c[i] = eos.sound_speed(rho[i]);
+  }
+  mu_max_.resize(n);
+  const double h = config_.smoothing_length_m, g = config_.gravity();
+  const RateInputs in{f.x.data(), f.y.data(), vx.data(), vy.data(), rho.data(), f.p_over_rho2.data(),
+                      f.c.data(), f.mass, h, eta2_over_h2 * h * h};
+  const RateOutputs out{f.ax.data(), f.ay.data(), f.drho.data(), mu_max_.data()};
+  if (const auto& dd = config_.effect<DensityDiffusion>()) {
+    const Box& box = config_.domain;
+    hydrostatic_profile_.evaluate(*dd, eos, g, box.ymin, box.ymax, config_.spacing_m, f.y, rho_h_);
+  }
+  const TermInputs terms_in{h, in.eta2, eos.c0, config_.has<DensityDiffusion>() ? rho_h_.data() : nullptr};
+  // The walls' work on the fluid (energy audit): only when some wall moves.
+  const bool power = walls_move_ && walls_.size() > 0;
+  if (power) wall_power_.assign(n, 0.0);
+  const auto& dummy = config_.effect<DummyParticleWalls>();
+  with_kernel(config_.kernel, h, [&](const auto& W) {
+    with_pair_terms(config_.effects, terms_in, [&](const auto&... terms) {
+      pairs_ = fluid_pair_pass(W, neighbours_.fluid_fluid(), n, in, out, terms...);
+      if (config_.has<EnergyEquation>()) EnergyEquation::pass(W, neighbours_.fluid_fluid(), n, in, f.de.data(), terms...);
+      if (dummy && walls_.size() > 0) {
+        const DummyParticleWalls::PressureInputs wp{f.x.data(), f.y.data(), vx.data(), vy.data(), rho.data(),
+                                                    f.p.data(), n, &body_ax_, &body_ay_, g};
+        dummy->pressure_pass(W, neighbours_.wall_fluid(), eos, wp, walls_);
+        using Kernel = std::decay_t<decltype(W)>;
+        auto wall_pass = [&]<bool NoSlip, bool Power>() {
+          DummyParticleWalls::fluid_wall_pass<Kernel, NoSlip, Power>(W, neighbours_.fluid_wall(), walls_, n, in, out,
+                                                                     Power ? wall_power_.data() : nullptr, terms...);
+        };
+        if (dummy->no_slip) power ? wall_pass.template operator()<true, true>() : wall_pass.template operator()<true, false>();
+        else power ? wall_pass.template operator()<false, true>() : wall_pass.template operator()<false, false>();
+      }
+    });
+  });
+  if (const auto& lj = config_.effect<LennardJonesWall>(); lj && walls_.size() > 0) {
+    if (power)
+      lj->pass<true>(neighbours_.fluid_wall(), walls_, n, f.x.data(), f.y.data(), f.ax.data(), f.ay.data(),
+                     wall_power_.data());
+    else
+      lj->pass(neighbours_.fluid_wall(), walls_, n, f.x.data(), f.y.data(), f.ax.data(), f.ay.data());
+  }
+  // Summed in index order, one thread: the same on any thread count.
+  double P = 0;
+  if (power)
+    for (std::size_t i = 0; i < n; ++i) P += wall_power_[i];
+  wall_power_W_ = f.mass * P;
+  // Gravity, and the extremes the time-step bound needs.
+  double a2max = 0, v2max = 0, cmax = 0;
+#pragma omp parallel for schedule(static) reduction(max : a2max, v2max, cmax)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.ay[i] -= g;
+    a2max = std::max(a2max, f.ax[i] * f.ax[i] + f.ay[i] * f.ay[i]);
+    v2max = std::max(v2max, vx[i] * vx[i] + vy[i] * vy[i]);
+    cmax = std::max(cmax, f.c[i] + mu_max_[i]);
+  }
+  a_max_ = std::sqrt(a2max);
+  v_max_ = std::sqrt(v2max);
+  c_max_ = cmax;
+}
+
+// Rates at the current positions, with velocity and density predicted `ahead` seconds on from
+// the stored ones with the stored rates (both integrators need the velocity-dependent forces
+// at a level where the velocity is not yet known).
+void Solver::evaluate_rates_ahead(double ahead) {
+  auto& f = fluid_;
+  const std::size_t n = f.size();
+  vx_pred_.resize(n); vy_pred_.resize(n); rho_pred_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    vx_pred_[i] = f.vx[i] + ahead * f.ax[i];
+    vy_pred_[i] = f.vy[i] + ahead * f.ay[i];
+    rho_pred_[i] = f.rho[i] + ahead * f.drho[i];
+  }
+  compute_rates(vx_pred_, vy_pred_, rho_pred_);
+}
+
+TimeStepInfo Solver::time_step_bound() const {
+  const double h = config_.smoothing_length_m;
+  const auto& av = config_.effect<ArtificialViscosity>();
+  const auto& lam = config_.effect<LaminarViscosity>();
+  const double nu = av ? av->effective_viscosity(h, config_.eos.c0) : lam ? lam->effective_viscosity(h, 0) : 0.0;
+  return sph::time_step_bound(config_.time_step, h, c_max_, v_max_, a_max_, nu);
+}
+
+}  // namespace sph
