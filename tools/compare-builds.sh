@@ -12,7 +12,7 @@ mkdir -p "$work"
 # name | scene | overrides (the long scenes shortened: a difference shows in the first steps)
 cases=(
   "demo|scenes/demo.toml|"
-  "demo_modern|scenes/demo_modern.toml|"
+  "demo_thesis|scenes/demo_thesis.toml|"
   "breakwater|studies/breakwater/base.toml|--set scene.duration_s=8"
   "dambreak_front|studies/stability/dambreak_front.toml|"
   "dambreak_pressure|studies/stability/dambreak_pressure.toml|--set scene.duration_s=0.3"
@@ -21,9 +21,9 @@ cases=(
   "fast_paddle|studies/stability/fast_paddle.toml|--set scene.duration_s=3"
   "every_effect|tests/stability/scenes/every_effect.toml|"
   "every_effect_symplectic|tests/stability/scenes/every_effect.toml|--set physics.integrator=symplectic"
-  "modern_molteni|scenes/demo_modern.toml|--set scene.duration_s=4 --set physics.density_diffusion.variant=molteni_colagrossi"
-  "modern_lj_av|scenes/demo_modern.toml|--set scene.duration_s=4 --set 'physics.effects=[\"artificial_viscosity\",\"gravity\",\"lennard_jones_wall\",\"energy\"]'"
-  "thesis_gaussian_sponge|scenes/demo.toml|--set scene.duration_s=6 --set physics.kernel=gaussian --set absorber.type=sponge --set absorber.length_m=8"
+  "modern_molteni|scenes/demo.toml|--set scene.duration_s=4 --set physics.density_diffusion.variant=molteni_colagrossi"
+  "modern_lj_av|scenes/demo.toml|--set scene.duration_s=4 --set 'physics.effects=[\"artificial_viscosity\",\"gravity\",\"lennard_jones_wall\",\"energy\"]'"
+  "thesis_gaussian_sponge|scenes/demo_thesis.toml|--set scene.duration_s=6 --set physics.kernel=gaussian --set absorber.type=sponge --set absorber.length_m=8"
 )
 fail=0
 for c in "${cases[@]}"; do

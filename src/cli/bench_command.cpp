@@ -21,7 +21,7 @@ namespace cli {
 
 namespace {
 struct BenchArgs {
-  std::string scene = "scenes/demo.toml";
+  std::string scene = "scenes/demo_thesis.toml";
   std::string json_out = "out/bench/bench.json";
   std::vector<int> rows{10, 32};
   std::vector<int> threads{1, 2};
@@ -64,7 +64,7 @@ Measure measure(const BenchArgs& a, int rows, int threads, const Variant& varian
 Action add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* b = app.add_subcommand("bench", "Throughput (particle-steps/s, pairs/s, bytes/particle) and the cost of each effect");
-  b->add_option("--scene", a->scene, "Scene to measure (default scenes/demo.toml)");
+  b->add_option("--scene", a->scene, "Scene to measure (default scenes/demo_thesis.toml, the thesis scheme)");
   b->add_option("--rows", a->rows, "Particles per depth to measure (default 10 32: about 5,000 and 50,000 water particles)");
   b->add_option("--threads", a->threads, "Thread counts (default 1 2)");
   b->add_option("--repeats", a->repeats, "Repetitions per figure; the best is kept")->check(CLI::Range(1, 100));

@@ -5,12 +5,17 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <fstream>
 #include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/load_flume.hpp"
 #include "flume/simulation.hpp"
 #include "io/checkpoint.hpp"
+#include "io/csv.hpp"
 #include "io/outputs.hpp"
 #include "io/plots.hpp"
 #include "io/scene.hpp"
@@ -19,7 +24,7 @@ namespace cli {
 
 namespace {
 struct RunArgs {
-  std::string scene, out, resume;
+  std::string scene, out, resume, beside;
   std::vector<std::string> sets;
   int threads = 0;
   bool figures = true, frames = true, check = false;
@@ -27,6 +32,40 @@ struct RunArgs {
 }  // namespace
 
 namespace {
+// Another run drawn and reported beside this one (--beside DIR).
+struct Beside {
+  io::GaugeSeries series;
+  nlohmann::json summary;  // its summary.json
+};
+
+std::string run_label(const flume::FlumeSpec& s) { return s.preset + " preset"; }
+
+// Reads DIR/summary.json and DIR/gauges.csv; the run must have this scene's gauges.
+Beside read_beside(const std::string& dir, const flume::FlumeSpec& spec) {
+  Beside b;
+  std::ifstream in(dir + "/summary.json");
+  if (!in) throw std::runtime_error("no summary.json there (run that scene first)");
+  b.summary = nlohmann::json::parse(in);
+  const io::Table t = io::read_csv(dir + "/gauges.csv");
+  b.series.t = t.column("t", dir + "/gauges.csv");
+  for (const auto& g : spec.gauges) b.series.eta.push_back(t.column(g.name, dir + "/gauges.csv"));
+  const std::string preset = b.summary.value("preset", std::string());
+  b.series.label = preset.empty() ? b.summary.value("scene", dir) : preset + " preset";
+  return b;
+}
+
+// ", thesis preset 0.58 x Biesel" for the gauge, if the other run measured it.
+std::string beside_height(const std::optional<Beside>& b, const std::string& gauge) {
+  if (!b || !b->summary.contains("wave_heights")) return "";
+  for (const auto& h : b->summary["wave_heights"])
+    if (h.value("gauge", std::string()) == gauge && h.contains("height_over_biesel")) {
+      std::ostringstream s;
+      s << ", " << h["height_over_biesel"].get<double>() << " x Biesel (" << b->series.label << ")";
+      return s.str();
+    }
+  return "";
+}
+
 volatile std::sig_atomic_t stop_requested = 0;
 extern "C" void request_stop(int) { stop_requested = 1; }
 
@@ -76,6 +115,9 @@ Action add_run_command(CLI::App& app) {
                   "OpenMP threads (default: all hardware threads); more than the machine's hardware threads are "
                   "capped to that number with a warning (more would only spin); results do not depend on it")
       ->check(CLI::Range(1, 1024));
+  run->add_option("--beside", args->beside,
+                  "Another run's output directory (same gauges): its records are drawn beside this run's in "
+                  "gauges.png and its wave heights reported beside this run's in summary.json (\"beside\")");
   run->add_flag("!--no-figures", args->figures, "Do not draw gauges.png and snapshot.png");
   run->add_flag("!--no-frames", args->frames, "Do not write VTU frames");
   run->add_flag("--check", args->check, "Only check the scene and build its particles; print the counts, write nothing");
@@ -97,6 +139,7 @@ Action add_run_command(CLI::App& app) {
         args->sets = h.at("overrides").get<std::vector<std::string>>();
         args->figures = h.at("figures").get<bool>();
         args->frames = h.at("frames").get<bool>();
+        args->beside = h.value("beside", std::string());
         scene_text = h.at("scene_text").get<std::string>();
         args->out = args->resume;
       } catch (const std::exception& e) {
@@ -118,6 +161,15 @@ Action add_run_command(CLI::App& app) {
     });
     if (!fl) return exit_bad_input;
     spec = fl->spec();
+    std::optional<Beside> beside;
+    if (!args->beside.empty()) {
+      try {
+        beside = read_beside(args->beside, spec);
+      } catch (const std::exception& e) {
+        std::cerr << "sphflume run: --beside " << args->beside << ": " << e.what() << "\n";
+        return exit_bad_input;
+      }
+    }
     if (args->check) {
       std::cout << "scene ok: " << fl->fluid_count() << " fluid + " << fl->wall_count() << " wall particles, dx = "
                 << spec.spacing_m << " m, h = " << fl->smoothing_length() << " m, c0 = " << fl->sound_speed() << " m/s\n";
@@ -127,7 +179,8 @@ Action add_run_command(CLI::App& app) {
     std::filesystem::create_directories(args->out);
     io::RunWriter writer(args->out, *fl, isatty(STDERR_FILENO));
     writer.set_checkpoint_header({{"scene_file", args->scene}, {"scene_text", scene_text}, {"overrides", args->sets},
-                                  {"figures", args->figures}, {"frames", args->frames}});
+                                  {"figures", args->figures}, {"frames", args->frames},
+                                  {"beside", args->beside}});
     flume::RunCursor cursor;
     if (resume) {
       try {
@@ -157,12 +210,16 @@ Action add_run_command(CLI::App& app) {
       summary["wave_heights"] = io::wave_heights_json(spec, writer.gauge_t, writer.gauge_eta);
     if (args->figures && !writer.gauge_t.empty() && !result.interrupted) {
       try {
-        if (!spec.gauges.empty()) io::plot_gauges(args->out, spec, writer.gauge_t, writer.gauge_eta);
+        if (!spec.gauges.empty())
+          io::plot_gauges(args->out, spec, writer.gauge_t, writer.gauge_eta, run_label(spec),
+                          beside ? &beside->series : nullptr);
         if (result.health.ok) io::plot_snapshot(args->out, *fl);
       } catch (const std::exception& e) {
         std::cerr << "sphflume: warning: figures not drawn: " << e.what() << "\n";
       }
     }
+    if (beside)
+      summary["beside"] = {{"dir", args->beside}, {"label", beside->series.label}, {"summary", beside->summary}};
     io::write_text_atomically(args->out + "/summary.tex", io::summary_tex(summary));
     io::write_text_atomically(args->out + "/summary.json", summary.dump(2) + "\n");
     if (result.interrupted) {
@@ -183,7 +240,8 @@ Action add_run_command(CLI::App& app) {
         if (h.contains("height_m"))
           std::cerr << "sphflume: gauge " << h["gauge"].get<std::string>() << " (x = " << h["x_m"].get<double>()
                     << " m): steady wave height " << h["height_m"].get<double>() << " m = "
-                    << h["height_over_biesel"].get<double>() << " x Biesel\n";
+                    << h["height_over_biesel"].get<double>() << " x Biesel (" << run_label(spec) << ")"
+                    << beside_height(beside, h["gauge"].get<std::string>()) << "\n";
     std::cerr << "sphflume: done: " << result.steps << " steps in " << result.wall_time_s << " s ("
               << summary["particle_steps_per_s"].get<double>() << " particle-steps/s), max density deviation "
               << summary["max_density_deviation"].get<double>() << ", wall penetrations "

@@ -74,6 +74,7 @@ nlohmann::json summary_json(const flume::Flume& flume, const flume::RunResult& r
 nlohmann::json wave_heights_json(const flume::FlumeSpec& spec, const std::vector<double>& t,
                                  const std::vector<std::vector<double>>& eta);
 // The summary's numbers as LaTeX macros (\sfSteps, \sfWallTime, ...) for the report.
-std::string summary_tex(const nlohmann::json& summary);
+// prefix: the macros are \sf<prefix><Name>; the --beside run's come as \sfBeside<Name>.
+std::string summary_tex(const nlohmann::json& summary, const std::string& prefix = "");
 
 }  // namespace io

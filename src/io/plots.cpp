@@ -40,7 +40,7 @@ double linear_theory_elevation(const flume::FlumeSpec& spec, double x, double t)
 }
 
 void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std::vector<double>& t,
-                 const std::vector<std::vector<double>>& eta) {
+                 const std::vector<std::vector<double>>& eta, const std::string& label, const GaugeSeries* beside) {
   // The flat-bed linear wave is a fair comparison only in a flat flume without obstacles.
   const bool theory = spec.wavemaker.type == flume::WavemakerSpec::Type::Piston && spec.wavemaker.trajectory_csv.empty() &&
                       spec.bed.empty() && spec.obstacles.empty();
@@ -62,10 +62,15 @@ void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std
       title << "gauge " << gs.name << " at x = " << gs.x_m << " m";
       gp << "set title '" << title.str() << "'\n";
       if (g + 1 == eta.size()) gp << "set xlabel 't [s]'\n";
-      gp << "plot '-' with lines lw 1.5 lc rgb '#1f5fbf' title 'SPH'";
+      std::vector<std::pair<double, double>> other;
+      if (beside)
+        for (std::size_t k = 0; k < beside->t.size(); ++k) other.emplace_back(beside->t[k], beside->eta[g][k]);
+      gp << "plot '-' with lines lw 1.5 lc rgb '#1f5fbf' title '" << label << "'";
+      if (beside) gp << ", '-' with lines lw 1.2 lc rgb '#808080' title '" << beside->label << "'";
       if (theory) gp << ", '-' with lines lw 1.2 dt 2 lc rgb '#d04010' title 'linear theory, Biesel height'";
       gp << "\n";
       gp.send1d(sph);
+      if (beside) gp.send1d(other);
       if (theory) gp.send1d(lin);
     }
     gp << "unset multiplot\nset output\n";

@@ -18,9 +18,18 @@ std::string figure_output(const std::string& stem, const std::string& ext, int w
 // eta = H/2 cos(k x - omega t), switched on by the paddle's ramp delayed by x / c_g).
 double linear_theory_elevation(const flume::FlumeSpec& spec, double x_m, double t_s);
 
-// gauges.png/.pdf: elevation at every gauge against time, with the linear-theory wave.
+// Another run's gauge records drawn beside a run's own (sphflume run --beside DIR).
+struct GaugeSeries {
+  std::string label;
+  std::vector<double> t;
+  std::vector<std::vector<double>> eta;  // per gauge, in the run's gauge order
+};
+
+// gauges.png/.pdf: elevation at every gauge against time, with the linear-theory wave; `label`
+// names this run's line, and `beside` (optional) another run's.
 void plot_gauges(const std::string& dir, const flume::FlumeSpec& spec, const std::vector<double>& t,
-                 const std::vector<std::vector<double>>& eta);
+                 const std::vector<std::vector<double>>& eta, const std::string& label = "SPH",
+                 const GaugeSeries* beside = nullptr);
 // <dir>/<name>.png/.pdf: particles coloured by speed with velocity vectors, at the current time,
 // from x_min_m (NaN: the paddle) to x_max_m (0: 2.5 wavelengths or the tank's end).
 void plot_snapshot(const std::string& dir, const flume::Flume& flume, const std::string& name = "snapshot",

@@ -1,6 +1,9 @@
 // Results do not depend on the number of threads: the same scene on 1 and 2 threads gives
 // bit-identical gauges and final particle state (the pair loop is a gather in a fixed order,
-// every reduction is order-free). Every optional effect that exists is switched on.
+// every reduction is order-free). Two scenes between them switch on every registered effect
+// and both integrators: artificial viscosity, density diffusion, gravity, both wall models
+// (no-slip dummy walls), the energy equation, the sponge and particle shifting with the
+// leap-frog; laminar viscosity instead of the artificial one with the symplectic integrator.
 #define BOOST_TEST_MODULE determinism
 #include <omp.h>
 
@@ -46,7 +49,8 @@ name = "b"
 x = 3.0
 [physics]
 kernel = "wendland_c2"
-effects = ["artificial_viscosity", "density_diffusion", "gravity", "lennard_jones_wall", "dummy_particle_walls", "energy"]
+effects = ["artificial_viscosity", "density_diffusion", "gravity", "lennard_jones_wall", "dummy_particle_walls", "energy",
+           "particle_shifting"]
 [physics.dummy_particle_walls]
 slip = "no_slip"
 [output]
@@ -92,10 +96,13 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
-}  // namespace
 
-BOOST_AUTO_TEST_CASE(one_and_two_threads_agree_bit_for_bit) {
-  const Outcome a = run_with(1), b = run_with(2);
+// The other effects: laminar viscosity with the symplectic integrator.
+const std::vector<std::string> laminar_symplectic{
+    "physics.effects=[\"laminar_viscosity\", \"density_diffusion\", \"gravity\", \"dummy_particle_walls\", \"energy\"]",
+    "physics.integrator=\"symplectic\""};
+
+void expect_same(const Outcome& a, const Outcome& b) {
   BOOST_TEST(a.steps == b.steps);
   BOOST_TEST(same_bits(a.eta, b.eta));
   BOOST_TEST(same_bits(a.x, b.x));
@@ -104,6 +111,15 @@ BOOST_AUTO_TEST_CASE(one_and_two_threads_agree_bit_for_bit) {
   BOOST_TEST(same_bits(a.vy, b.vy));
   BOOST_TEST(same_bits(a.rho, b.rho));
   BOOST_TEST(same_bits(a.e, b.e));
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(one_and_two_threads_agree_bit_for_bit) { expect_same(run_with(1), run_with(2)); }
+
+BOOST_AUTO_TEST_CASE(one_and_two_threads_agree_with_laminar_viscosity_and_the_symplectic_integrator) {
+  const Outcome a = run_with(1, laminar_symplectic), b = run_with(2, laminar_symplectic);
+  expect_same(a, b);
+  BOOST_TEST(a.steps > 0);
 }
 
 // The Verlet lists never miss a pair: with no skin the lists are rebuilt every step from the

@@ -44,14 +44,14 @@ Outcome push_with(const char* preset) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(thesis_preset_push) {
-  const Outcome o = push_with("thesis");  // session 6: work 24.0 J/m, gained 22.6
+  const Outcome o = push_with("thesis");  // measured 2026-12-14: work 24.0 J/m, gained 22.6
   BOOST_TEST(std::abs(o.work / expected - 1.0) < 0.10, "work " << o.work << " J/m against " << expected);
   BOOST_TEST(std::abs(o.gained / o.work - 1.0) < 0.10, "energy gained " << o.gained << " J/m, work " << o.work);
   BOOST_TEST(o.gained <= o.work);  // the water cannot gain more than the paddle gave
 }
 
-// The modern preset's water gains more energy than the paddle does work (session 6: work
-// 21.3 J/m, gained 24.5, 7 % above what the raised water can hold). Session 7 found why, in
+// The modern preset's water gains more energy than the paddle does work (measured 2026-12-14:
+// work 21.3 J/m, gained 24.5, 7 % above what the raised water can hold), for two reasons, in
 // two parts: (1) the Fourtakas density diffusion at this coarse resolution (support 4 dx =
 // 40 % of the depth) lifts still water's centre of mass: with the paddle held still the water
 // gains 1.19 J/m in 6 s (0.2 W/m, steadily: 3.2 J/m in 18 s), nothing without the diffusion
@@ -60,16 +60,29 @@ BOOST_AUTO_TEST_CASE(thesis_preset_push) {
 // at 20 particles per depth (the pressure force on the paddle is low where the kernel
 // support is cut by the free surface). At 20 per depth the push gains 22.88 J/m, as the raised
 // water should, against 22.01 J/m of measured work. A known miss at the test's resolution,
-// kept visible: the two energy checks are expected to fail (README, "Stability").
-BOOST_AUTO_TEST_CASE(modern_preset_push, *boost::unit_test::expected_failures(2)) {
-  const Outcome o = push_with("modern");
+// kept visible: the two energy checks are expected to fail (docs/results.md, "Stability").
+// The modern preset's push, run once for the two cases below.
+const Outcome& modern_push() {
+  static const Outcome o = push_with("modern");
+  return o;
+}
+
+// Its work is checked on its own, so a regression there cannot hide among the expected failures.
+BOOST_AUTO_TEST_CASE(modern_preset_push_work) {
+  const Outcome& o = modern_push();
   BOOST_TEST(std::abs(o.work / expected - 1.0) < 0.10, "work " << o.work << " J/m against " << expected);
+}
+
+// The known miss: exactly these two checks fail (Boost reports an error if either passes,
+// which is the signal that the scheme has been fixed and this case should become a plain one).
+BOOST_AUTO_TEST_CASE(modern_preset_push_energy, *boost::unit_test::expected_failures(2)) {
+  const Outcome& o = modern_push();
   BOOST_TEST(std::abs(o.gained / o.work - 1.0) < 0.10, "energy gained " << o.gained << " J/m, work " << o.work);
   BOOST_TEST(o.gained <= o.work);
 }
 
 // With nothing doing work, the modern preset without its density diffusion keeps the still
-// tank's energy (session 7: change 0.00 J/m over 6 s); with it the energy rises (1.19 J/m,
+// tank's energy (measured 2026-12-14: change 0.00 J/m over 6 s); with it the energy rises (1.19 J/m,
 // reported): the diffusion is the only term that gains energy in still water.
 BOOST_AUTO_TEST_CASE(modern_preset_still_water_gains_only_through_density_diffusion) {
   const std::string scene = std::string(SPHFLUME_SOURCE_DIR) + "/tests/stability/scenes/still_water.toml";

@@ -1,6 +1,8 @@
 // The optional effects on states whose answer is known: the Fourtakas density diffusion
 // vanishes on a hydrostatic tank while Molteni & Colagrossi's does not; the laminar
-// viscosity gives nu Laplacian(u) for a parabolic shear; an absent effect changes nothing.
+// viscosity gives nu Laplacian(u) for a parabolic shear; with no effect listed the rates are the
+// bare scheme's (continuity and pressure gradient), computed here by brute force, so no unlisted
+// effect acts; the sponge relaxes only its zone; shifting moves a displaced particle back.
 #define BOOST_TEST_MODULE effects
 #include <boost/test/unit_test.hpp>
 #include <cmath>
@@ -8,6 +10,7 @@
 
 #include "flume/flume.hpp"
 #include "io/scene.hpp"
+#include "sph/kernels.hpp"
 #include "sph/solver.hpp"
 
 namespace {
@@ -31,7 +34,6 @@ BOOST_AUTO_TEST_CASE(fourtakas_diffusion_vanishes_on_a_hydrostatic_tank) {
   const auto mc = tank("[\"density_diffusion\", \"gravity\", \"lennard_jones_wall\"]",
                        "[physics.density_diffusion]\nvariant = \"molteni_colagrossi\"\n");
   const flume::Flume a(base), b(fourtakas), c(mc);
-  BOOST_TEST(max_abs(a.solver().fluid().drho) == 0.0);
   const double rb = max_abs(b.solver().fluid().drho), rc = max_abs(c.solver().fluid().drho);
   BOOST_TEST_MESSAGE("max |drho/dt| at rest: fourtakas " << rb << ", molteni-colagrossi " << rc << " kg/m^3/s");
   BOOST_TEST(rb < 1e-9);
@@ -157,4 +159,61 @@ BOOST_AUTO_TEST_CASE(shifting_moves_a_displaced_particle_back_and_leaves_the_res
   const std::size_t edge = static_cast<std::size_t>(15 * nx + 0), corner = 0;
   BOOST_TEST(x1[edge] == x0[edge]);
   BOOST_TEST(y1[corner] == y0[corner]);
+}
+
+BOOST_AUTO_TEST_CASE(with_no_effect_listed_the_rates_are_the_bare_scheme) {
+  // A moving, compressed block (velocity and density vary in space, so every pair term would
+  // show): the solver's rates with no effect listed against the scheme's two sums evaluated
+  // pair by pair here, drho_i/dt = sum_j m v_ij . grad_i W_ij and
+  // dv_i/dt = -sum_j m (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij. An effect that acted without
+  // being listed (a viscosity, a diffusion, gravity) would change them by far more than rounding.
+  const double dx = 0.02, h = 1.3 * dx;
+  const int n = 20;
+  sph::FluidParticles f;
+  f.resize(n * n, false);
+  f.mass = 1000.0 * dx * dx;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i * n + j);
+      f.x[k] = (i + 0.5) * dx + 0.1 * dx * std::sin(3.0 * j);
+      f.y[k] = (j + 0.5) * dx;
+      f.vx[k] = 0.2 * std::sin(7.0 * f.y[k]) + 0.05 * std::cos(11.0 * f.x[k]);
+      f.vy[k] = 0.1 * std::cos(5.0 * f.x[k]);
+      f.rho[k] = 1000.0 * (1.0 + 0.002 * std::sin(9.0 * f.x[k] + 4.0 * f.y[k]));
+      f.id[k] = static_cast<std::uint32_t>(k);
+    }
+  sph::PhysicsConfig cfg;
+  cfg.kernel = sph::KernelType::CubicSpline;
+  cfg.spacing_m = dx;
+  cfg.smoothing_length_m = h;
+  cfg.eos.c0 = 20.0;
+  cfg.domain = {-0.5, -0.5, 1.0, 1.0};
+  const sph::Solver s(cfg, f, sph::WallParticles{}, {});
+  const auto& g = s.fluid();
+  const sph::CubicSpline W(h);
+  std::vector<double> p(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) p[i] = cfg.eos.pressure(g.rho[i]);
+  double worst_a = 0, worst_d = 0, scale_a = 0, scale_d = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    double ax = 0, ay = 0, drho = 0;
+    for (std::size_t j = 0; j < g.size(); ++j) {
+      const double rx = g.x[i] - g.x[j], ry = g.y[i] - g.y[j], r = std::hypot(rx, ry);
+      if (j == i || r >= W.support()) continue;
+      const double F = W.grad_over_r(r);
+      drho += f.mass * ((g.vx[i] - g.vx[j]) * rx + (g.vy[i] - g.vy[j]) * ry) * F;
+      const double c = p[i] / (g.rho[i] * g.rho[i]) + p[j] / (g.rho[j] * g.rho[j]);
+      ax -= f.mass * c * F * rx;
+      ay -= f.mass * c * F * ry;
+    }
+    worst_a = std::max({worst_a, std::abs(g.ax[i] - ax), std::abs(g.ay[i] - ay)});
+    worst_d = std::max(worst_d, std::abs(g.drho[i] - drho));
+    scale_a = std::max({scale_a, std::abs(ax), std::abs(ay)});
+    scale_d = std::max(scale_d, std::abs(drho));
+  }
+  BOOST_TEST_MESSAGE("largest |a| " << scale_a << " m/s^2, |drho/dt| " << scale_d << " kg/m^3/s; differences "
+                                     << worst_a << ", " << worst_d);
+  BOOST_TEST(scale_a > 1.0);   // the state is not trivial: the check can see a missing or extra term
+  BOOST_TEST(scale_d > 10.0);
+  BOOST_TEST(worst_a <= 1e-10 * scale_a);
+  BOOST_TEST(worst_d <= 1e-10 * scale_d);
 }

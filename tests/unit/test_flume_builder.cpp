@@ -16,7 +16,7 @@
 #include "io/scene.hpp"
 
 BOOST_AUTO_TEST_CASE(demo_lattice_count) {
-  const auto spec = io::load_scene(std::string(SPHFLUME_SOURCE_DIR) + "/scenes/demo.toml");
+  const auto spec = io::load_scene(std::string(SPHFLUME_SOURCE_DIR) + "/scenes/demo_thesis.toml");
   const flume::Flume fl(spec);
   // 10 staggered rows over 40 m at dx = 0.08: 5 rows of 500 and 5 shifted rows of 499.
   BOOST_TEST(fl.fluid_count() == 4995u);
