@@ -137,6 +137,7 @@ add_executable(sphflume
   src/cli/reflect_command.cpp
   src/cli/study_command.cpp
   src/cli/presets_command.cpp
+  src/cli/claims_command.cpp
 )
 target_link_libraries(sphflume PRIVATE sphflume_core CLI11::CLI11)
 
@@ -162,6 +163,7 @@ sphflume_test(test_gauges unit tests/unit/test_gauges.cpp)
 sphflume_test(test_scene_errors unit tests/unit/test_scene_errors.cpp)
 sphflume_test(test_run_cache unit tests/unit/test_run_cache.cpp)
 sphflume_test(test_preview unit tests/unit/test_preview.cpp)
+sphflume_test(test_claims unit tests/unit/test_claims.cpp)
 sphflume_test(test_still_tank regression-short tests/regression/test_still_tank.cpp)
 sphflume_test(test_piston_wave regression tests/regression/test_piston_wave.cpp)
 sphflume_test(test_determinism regression-short tests/regression/test_determinism.cpp)
@@ -173,4 +175,4 @@ sphflume_test(test_restart stability tests/stability/test_restart.cpp)
 sphflume_test(test_blowup stability tests/stability/test_blowup.cpp)
 sphflume_test(test_stability_short stability tests/stability/test_stability_short.cpp)
 sphflume_test(test_paddle_work stability tests/stability/test_paddle_work.cpp)
-set_tests_properties(test_scene_errors test_preview test_restart test_blowup PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")
+set_tests_properties(test_scene_errors test_preview test_claims test_restart test_blowup PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

@@ -94,6 +94,7 @@ report: build
 	@$(SPHFLUME) theory figures --out $(OUT)/theory
 	@$(MAKE) --no-print-directory previews
 	@mkdir -p $(OUT)/report
+	@$(SPHFLUME) claims --studies $(OUT)/studies --out $(OUT)/report/claims.tex >/dev/null
 	cd report && TEXINPUTS=.:../$(OUT)//: latexmk -pdf -interaction=nonstopmode -halt-on-error \
 	  -outdir=../$(OUT)/report report.tex >../$(OUT)/report/latexmk.log 2>&1 \
 	  || (tail -n 40 ../$(OUT)/report/latexmk.log; exit 1)

@@ -103,8 +103,8 @@ Action add_bench_command(CLI::App& app) {
         {"modern preset (Wendland h = 2 dx, laminar, Fourtakas, dummy walls)", [](flume::FlumeSpec& s) {
            s.kernel = sph::KernelType::WendlandC2; s.smoothing_ratio = 2.0; s.effects.reset<sph::ArtificialViscosity>();
            s.effects.set(sph::LaminarViscosity{}); s.effects.set(sph::DensityDiffusion{}); s.effects.reset<sph::LennardJonesWall>();
-           s.effects.set(sph::DummyParticleWalls{}); s.arrangement = "square"; }},
-        {"with a sponge layer over the last 5 m", [](flume::FlumeSpec& s) { s.absorber = {"sponge", 5.0, 6.28}; }},
+           s.effects.set(sph::DummyParticleWalls{}); s.arrangement = flume::FlumeSpec::Arrangement::Square; }},
+        {"with a sponge layer over the last 5 m", [](flume::FlumeSpec& s) { s.absorber = {flume::AbsorberSpec::Type::Sponge, 5.0, 6.28}; }},
     };
     std::printf("\nCost of each optional effect (%d particles per depth, %d threads): time per step relative to the baseline\n", rows, th);
     out["effects"] = nlohmann::json::array();

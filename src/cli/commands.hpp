@@ -6,7 +6,7 @@
 
 namespace cli {
 
-// Exit codes, documented in `sphflume --help` and the README.
+// Exit codes, documented in `sphflume --help` and docs/usage.md.
 constexpr int exit_ok = 0;
 constexpr int exit_error = 1;       // an unexpected failure (I/O, internal)
 constexpr int exit_bad_input = 2;   // bad scene or arguments: nothing was written
@@ -22,5 +22,6 @@ Action add_reflect_command(CLI::App& app);
 Action add_study_command(CLI::App& app);
 Action add_preview_command(CLI::App& app);
 Action add_presets_command(CLI::App& app);
+Action add_claims_command(CLI::App& app);
 
 }  // namespace cli

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
       "  reflect GAUGES.csv ...     incident/reflected separation (Goda & Suzuki, Mansard & Funke)\n"
       "  study NAME [--quick]       a study of the thesis: sweep, analysis, figures, verdict.json\n"
       "  bench                      throughput of the solver and the cost of each effect\n"
-      "  presets [--json]           the presets as data and the effects a scene can list\n\n"
+      "  presets [--json]           the presets as data and the effects a scene can list\n"
+      "  claims [--out FILE.tex]    the thesis's results against sphflume's, from the studies' verdicts\n\n"
       "Exit codes: 0 ok, 1 unexpected error, 2 bad scene or arguments (nothing written),\n"
       "3 the run went unstable (summary.json has status \"unstable\" and the diagnostic),\n"
       "4 a study ran but some of its metrics miss their tolerance (verdict.json says which).",
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   add(cli::add_study_command);
   add(cli::add_bench_command);
   add(cli::add_presets_command);
+  add(cli::add_claims_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -46,7 +46,7 @@ nlohmann::json presets_json() {
                               {"description", root[name]["description"].value_or(std::string())},
                               {"kernel", sph::kernel_name(s.kernel)},
                               {"smoothing_ratio", s.smoothing_ratio},
-                              {"arrangement", s.arrangement},
+                              {"arrangement", s.arrangement_name()},
                               {"integrator", sph::integrator_name(s.integrator)},
                               {"effects", effects},
                               {"toml", table.str()}});

@@ -96,7 +96,7 @@ std::string write_kernel_figures(const std::string& dir) {
 // for the published case, and the LaTeX section that shows them.
 int write_theory_figures(const std::string& dir) {
   std::filesystem::create_directories(dir);
-  const double h = 1.0, g = 9.81;
+  const double h = 1.0, g = waves::standard_gravity;
   struct Shape { double d, B; };
   const std::vector<Shape> shapes{{0.5, 1.0}, {0.5, 2.0}, {0.5, 4.0}, {0.7, 2.0}};
   std::vector<std::string> labels;
@@ -196,7 +196,7 @@ Action add_theory_command(CLI::App& app) {
         return exit_bad_input;
       }
       const auto c = waves::obstacle_convergence(a->depth, a->height, a->width, a->period, a->modes);
-      const double g = 9.81, w = 2 * 3.141592653589793 / a->period;
+      const double g = waves::standard_gravity, w = 2 * std::numbers::pi / a->period;
       nlohmann::json j = {{"depth", a->depth}, {"height", a->height}, {"width", a->width}, {"period", a->period},
                           {"K", w * w * a->depth / g}, {"kh", c.at_n.kh}, {"Kr", c.at_n.Kr}, {"Kt", c.at_n.Kt},
                           {"modes", c.at_n.modes_outside}, {"modes_crest", c.at_n.modes_crest},

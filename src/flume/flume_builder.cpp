@@ -210,11 +210,11 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   if (spec_.absorber.is_structure()) {
     const AbsorberSpec& a = spec_.absorber;
     const double step = a.spacing * dx, x0 = a.start_m, x1 = std::min(a.start_m + a.length_m, L - 0.25 * dx);
-    if (a.type == "vertical_plates") {
+    if (a.type == AbsorberSpec::Type::VerticalPlates) {
       for (double x = x0; x <= x1 + 1e-9; x += step)
         for (double y = interpolate_bed(spec_.bed, x) + 0.5 * dx; y <= top + 1e-9; y += ws) walls.add(x, y, 0);
     } else {
-      const bool rows = a.type == "horizontal_plates";
+      const bool rows = a.type == AbsorberSpec::Type::HorizontalPlates;
       for (double x = x0; x <= x1 + 1e-9; x += rows ? ws : step)
         for (double y = interpolate_bed(spec_.bed, x) - 0.5 * dx + step; y <= top + 1e-9; y += step) walls.add(x, y, 0);
     }
@@ -237,7 +237,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     if constexpr (requires { e->resolve(scales); })
       if (e) e->resolve(scales);
   });
-  if (spec_.absorber.type == "sponge")
+  if (spec_.absorber.type == AbsorberSpec::Type::Sponge)
     cfg.effects.set(sph::SpongeLayer{L - spec_.absorber.length_m, L, spec_.absorber.strength_per_s});
   cfg.time_step = spec_.time_step;
   cfg.integrator = spec_.integrator;
@@ -256,7 +256,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   wall_grid.sort(walls.x.data(), walls.y.data(), walls.size(), perm);
   std::vector<double> wx(walls.size()), wy(walls.size());
   for (std::size_t k = 0; k < perm.size(); ++k) { wx[k] = walls.x[perm[k]]; wy[k] = walls.y[perm[k]]; }
-  const bool staggered = spec_.arrangement == "staggered";
+  const bool staggered = spec_.arrangement == FlumeSpec::Arrangement::Staggered;
   const double min_gap2 = 0.75 * 0.75 * dx * dx;
   std::vector<Point> water;
   double ymin_bed = 0;

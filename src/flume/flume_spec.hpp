@@ -39,17 +39,21 @@ struct WavemakerSpec {
 // Absorber at the far end. "none": a plain wall (the thesis's "no treatment"). "sponge": a
 // velocity-relaxation zone over the last length_m of the tank. The thesis's open-boundary
 // structures, fixed wall particles filling a zone from start_m to start_m + length_m, from
-// below the bed to the top of the walls (README "Open-boundary structures"):
+// below the bed to the top of the walls (docs/results.md, "Open-boundary structures"):
 //   "vertical_plates":   vertical columns of wall particles (spaced dx) every spacing x dx in x;
 //   "horizontal_plates": horizontal rows of wall particles (spaced dx) every spacing x dx in y;
 //   "lattice":           single wall particles on a square lattice of side spacing x dx.
 struct AbsorberSpec {
-  std::string type = "none";
+  enum class Type { None, Sponge, VerticalPlates, HorizontalPlates, Lattice };
+  Type type = Type::None;
   double length_m = 0;
   double strength_per_s = 0;  // sigma_max (sponge)
   int spacing = 3;            // structure spacing in particle spacings
   double start_m = 0;         // structure zone start (default: length_m before the far wall)
-  bool is_structure() const { return type == "vertical_plates" || type == "horizontal_plates" || type == "lattice"; }
+  bool is_structure() const { return type == Type::VerticalPlates || type == Type::HorizontalPlates || type == Type::Lattice; }
+  // The scene file's names, in the order of Type.
+  static constexpr const char* names[] = {"none", "sponge", "vertical_plates", "horizontal_plates", "lattice"};
+  std::string type_name() const { return names[static_cast<int>(type)]; }
 };
 
 struct ObstacleSpec {
@@ -85,7 +89,9 @@ struct FlumeSpec {
   // Fluid
   double depth_m = 0;              // still-water depth over the flat bed
   double density_kgpm3 = 1000.0;
-  std::string arrangement = "staggered";  // or "square"
+  // The initial lattice: rows shifted by dx/2 every other row (the thesis), or square.
+  enum class Arrangement { Staggered, Square } arrangement = Arrangement::Staggered;
+  std::string arrangement_name() const { return arrangement == Arrangement::Square ? "square" : "staggered"; }
   // Water only over x in [first, second] (a dam break's column, depth_m high); default: the whole tank.
   std::optional<std::pair<double, double>> column_m;
   // Resolution

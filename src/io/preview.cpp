@@ -134,10 +134,10 @@ PreviewFacts draw_preview(const flume::Flume& fl, const std::string& file) {
     obj << "set object " << id++ << " rect from " << facts.stroke_min_m << "," << fl.bed_y(0) << " to " << facts.stroke_max_m
         << "," << top << " fs solid 0.45 noborder fc rgb '#f2a541' back\n";
   const auto& ab = spec.absorber;
-  if (ab.type == "sponge" || ab.is_structure()) {
-    const double a0 = ab.type == "sponge" ? L - ab.length_m : ab.start_m, a1 = ab.type == "sponge" ? L : ab.start_m + ab.length_m;
+  if (ab.type == flume::AbsorberSpec::Type::Sponge || ab.is_structure()) {
+    const double a0 = ab.type == flume::AbsorberSpec::Type::Sponge ? L - ab.length_m : ab.start_m, a1 = ab.type == flume::AbsorberSpec::Type::Sponge ? L : ab.start_m + ab.length_m;
     obj << "set object " << id++ << " rect from " << a0 << "," << std::max(fl.bed_y(a0), fl.bed_y(a1)) << " to " << a1 << "," << top
-        << (ab.type == "sponge" ? " fs pattern 4 border lc rgb '#2a9d40' fc rgb '#2a9d40' back\n"
+        << (ab.type == flume::AbsorberSpec::Type::Sponge ? " fs pattern 4 border lc rgb '#2a9d40' fc rgb '#2a9d40' back\n"
                                 : " fs empty border lc rgb '#2a9d40' dt 3 back\n");
   }
   for (const auto& o : spec.obstacles)
@@ -201,11 +201,11 @@ PreviewFacts draw_preview(const flume::Flume& fl, const std::string& file) {
     if (spec.wavemaker.type == flume::WavemakerSpec::Type::Piston && in(0))
       ann << "set label 'paddle, stroke " << fmt(facts.stroke_max_m - facts.stroke_min_m, 3) << " m' at 0," << top
           << " left offset 0.5,-0.6 font ',8' tc rgb '#b06000' front\n";
-    if (ab.type != "none") {
-      const double a_start = ab.type == "sponge" ? L - ab.length_m : ab.start_m;
+    if (ab.type != flume::AbsorberSpec::Type::None) {
+      const double a_start = ab.type == flume::AbsorberSpec::Type::Sponge ? L - ab.length_m : ab.start_m;
       if (in(a_start))
         ann << "set label '"
-            << (ab.type == "sponge" ? std::string("sponge") : ab.type + ", every " + std::to_string(ab.spacing) + " dx")
+            << (ab.type == flume::AbsorberSpec::Type::Sponge ? std::string("sponge") : ab.type_name() + ", every " + std::to_string(ab.spacing) + " dx")
             << ", " << fmt(ab.length_m, 3) << " m' at " << a_start << "," << top
             << " left offset 0.5,-1.6 font ',8' tc rgb '#2a9d40' front\n";
     }

@@ -1,4 +1,4 @@
-// study-accuracy-cost (issue 5): what accuracy costs in time. Gathers every thesis-case-2 run
+// study-accuracy-cost: what accuracy costs in time. Gathers every thesis-case-2 run
 // of the sensitivity studies (smoothing-length, particle-count) and of study-validation from
 // their runs.json, and draws the first-harmonic height error at L against the wall time of
 // the run (log-log; two runs at a time on 2 cores, the last of a sweep on both once alone), the thesis's choices

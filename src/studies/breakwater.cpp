@@ -1,4 +1,4 @@
-// The breakwater family's runs and their analysis (issue 6, thesis sec. III.2); the studies
+// The breakwater family's runs and their analysis (thesis sec. III.2); the studies
 // themselves are in breakwater_studies.cpp.
 //
 // Separation. Three gauges seaward of the crest (s1, s2, s3: 1.0, 1.2, 1.5 m, the last 0.6 m from
@@ -59,7 +59,7 @@ SpectralPoint theory_point(const Geometry* g, double T) {
   const auto w = waves::dispersion(breakwater_depth_m, T);
   p.frequency_hz = 1.0 / T;
   p.kh = w.kh;
-  p.omega2h_over_g = w.omega * w.omega * breakwater_depth_m / 9.81;
+  p.omega2h_over_g = w.omega * w.omega * breakwater_depth_m / waves::standard_gravity;
   if (g) {
     const auto th = waves::obstacle_reflection(breakwater_depth_m, g->height_m(), g->width_m(), T);
     p.Kr_theory = th.Kr;

@@ -43,7 +43,7 @@ constexpr double broadband_duration_s = 40.0, broadband_window_from_s = 20.0;
 // Regular runs: 30 s, analysed from 20 s (five or more whole periods).
 constexpr double regular_duration_s = 30.0, regular_window_from_s = 20.0;
 
-// Tolerances (issue 6): at the production resolution, for H/h1 <= 0.2, |Kr - Kr_theory| <= 0.05
+// Tolerances: at the production resolution, for H/h1 <= 0.2, |Kr - Kr_theory| <= 0.05
 // at every frequency measured and the transmitted first harmonic within 10 % of Kt.
 constexpr double breakwater_kr_tolerance = 0.05, breakwater_kt_tolerance = 0.10;
 // The regular waves: H/h1 = 0.1 (linear theory's range). Order 11 (T = 20/11 s = 1.82 s) is both

@@ -1,4 +1,4 @@
-// The breakwater studies (issue 6, thesis sec. III.2, Figs. 15-19). The family, its runs and
+// The breakwater studies (thesis sec. III.2, Figs. 15-19). The family, its runs and
 // their analysis are in breakwater.cpp; here are the sweeps, the figures, the verdicts.
 //   reflection-frequency: Kr against omega^2 h / g for two crest widths (Fig. 17), broadband
 //                         at the thesis's resolution and the production one, and regular waves
@@ -56,7 +56,7 @@ TheoryCurve theory_curve(const Geometry& g) {
     const auto w = waves::dispersion(breakwater_depth_m, 1.0 / f);
     const auto th = waves::obstacle_reflection(breakwater_depth_m, g.height_m(), g.width_m(), 1.0 / f);
     c.f.push_back(f);
-    c.x.push_back(w.omega * w.omega * breakwater_depth_m / 9.81);
+    c.x.push_back(w.omega * w.omega * breakwater_depth_m / waves::standard_gravity);
     c.Kr.push_back(th.Kr);
     c.Kt.push_back(th.Kt);
   }
@@ -281,10 +281,10 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
     const Errors e = errors_of(c);
     const std::string where = c.g.label() + ", " + c.res->label;
     v.metrics.push_back({"largest |Kr - Kr_theory| over 0.55-1.15 Hz, " + where, e.kr,
-                         "Mei & Black (1969) eigenfunction matching; issue 6: within 0.05 at every frequency", kr_tol,
+                         "Mei & Black (1969) eigenfunction matching; target: within 0.05 at every frequency", kr_tol,
                          e.kr <= kr_tol, ""});
     v.metrics.push_back({"largest |Kt / Kt_theory - 1| over 0.55-1.15 Hz, " + where, e.kt,
-                         "Mei & Black (1969); issue 6: the transmitted first harmonic within 10 % of Kt", kt_tol,
+                         "Mei & Black (1969); target: the transmitted first harmonic within 10 % of Kt", kt_tol,
                          e.kt <= kt_tol, ""});
   }
   double empty_kr = 0, empty_kr_at = 0, absorber = 0, absorber_at = 0;

@@ -1,4 +1,4 @@
-// The open-boundary studies (issue 5, thesis sec. III.1): how well each absorber at the far
+// The open-boundary studies (thesis sec. III.1): how well each absorber at the far
 // end absorbs thesis case 1 (d = 0.8 m, T = 2 s, stroke 0.1 m).
 //   open-boundary-type:    no treatment, vertical plates, horizontal plates, lattice, sponge;
 //   open-boundary-spacing: vertical plates every 2, 3, 4 particle spacings;
@@ -31,6 +31,15 @@
 #include "waves/reflection.hpp"
 
 namespace studies {
+
+namespace {
+const std::string base_scene = "studies/open-boundary/base.toml";
+// The base scene's wavelength (its depth and period, by linear dispersion).
+double base_wavelength_m() {
+  const flume::FlumeSpec s = io::load_scene(base_scene);
+  return waves::dispersion(s.depth_m, s.wavemaker.period_s, s.g_mps2()).wavelength_m;
+}
+}  // namespace
 namespace {
 
 struct PresetForm { std::string label; std::vector<std::string> sets; };
@@ -131,8 +140,8 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
                           const std::vector<PresetForm>& forms, const std::string& dir, const SweepOptions& sweep, const std::string& what,
                           const std::string& thesis_best) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string base = "studies/open-boundary/base.toml";
-  const double L = waves::dispersion(0.8, 2.0, 9.81).wavelength_m;
+  const std::string base = base_scene;
+  const double L = base_wavelength_m();
   std::vector<Case> cases;
   for (const PresetForm& f : forms)
     for (const Absorber& a : absorbers) {
@@ -162,10 +171,10 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
       v.metrics.push_back({"analysed: " + r.c.label, 0, o.why, 1, false, ""});
       continue;
     }
-    // The issue's bound for the best absorber is Kr <= 0.10 at the production resolution; each
+    // The bound for the best absorber is Kr <= 0.10 at the production resolution; each
     // absorber is reported against it, the plain wall included (it must miss).
     v.metrics.push_back({"Kr (decay-corrected), " + r.c.label, o.Kr_corrected,
-                         "issue 5: the best absorber reflects at most 10 %", 0.10, o.Kr_corrected <= 0.10, ""});
+                         "target: the best absorber reflects at most 10 %", 0.10, o.Kr_corrected <= 0.10, ""});
     v.metrics.push_back({"Kr (as measured), " + r.c.label, o.Kr, "Mansard-Funke, three gauges", 0.10, o.Kr <= 0.10, ""});
   }
   csv.commit();
@@ -296,8 +305,8 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
 
 // A drawing of each structure type as built (particles near the zone's start), for the report.
 void draw_types(const std::string& dir, const std::vector<Absorber>& absorbers) {
-  const std::string base = "studies/open-boundary/base.toml";
-  const double L = waves::dispersion(0.8, 2.0, 9.81).wavelength_m, xs = zone_start_L * L;
+  const std::string base = base_scene;
+  const double L = base_wavelength_m(), xs = zone_start_L * L;
   std::vector<const Absorber*> structures;
   for (const auto& a : absorbers)
     if (a.type != "none" && a.type != "sponge") structures.push_back(&a);

@@ -1,4 +1,4 @@
-// The sensitivity studies of issue 5 (thesis sec. III.1), on thesis case 2
+// The sensitivity studies (thesis sec. III.1), on thesis case 2
 // (studies/validation/case2.toml: d = 0.4 m, T = 4.1 s, stroke 0.34 m, 20 m tank):
 //   smoothing-length: h/dx = 0.8, 1.0, 1.2 (the thesis's) and 1.5, 2.0, thesis preset, 500 x 10;
 //   particle-count:   250 x 5, 400 x 8, 500 x 10 (the thesis's), 750 x 15 and (full form)

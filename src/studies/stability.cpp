@@ -1,4 +1,4 @@
-// The stability suite (issue 7): hard cases run with the thesis preset and the modern preset,
+// The stability suite: hard cases run with the thesis preset and the modern preset,
 // each checked for what must hold whatever the accuracy: no NaN or Inf (the run finishes), no
 // particle through a wall or out of the tank, the density within a stated bound, and the energy
 // never gaining more than the paddle's work (Solver::wall_work). Two cases are also measured against
@@ -37,7 +37,7 @@ constexpr double design_density = 0.02;
 // Energy may rise by no more than this share of the energy at stake (the potential energy a dam
 // break releases, the energy a paddle has put in): the time integration's own error.
 constexpr double energy_rise_tolerance = 0.01;
-// Issue 7: the surge front within 5 % of Martin & Moyce up to the impact on the far wall.
+// The target: the surge front within 5 % of Martin & Moyce up to the impact on the far wall.
 constexpr double front_tolerance = 0.05;
 
 struct Preset { std::string name; std::vector<std::string> sets; };
@@ -289,7 +289,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
       if (w < best_shifted) { best_shifted = w; best_T0 = T0; }
     }
     v.metrics.push_back({"max |Z/Z_MM - 1| up to the impact, dam break, " + f.preset, worst,
-                         "Martin & Moyce (1952), a = 2.25 and 1.125 in; issue 7: within 5 %", front_tolerance, worst <= front_tolerance, ""});
+                         "Martin & Moyce (1952), a = 2.25 and 1.125 in; target: within 5 %", front_tolerance, worst <= front_tolerance, ""});
     std::ostringstream m;
     m.precision(3);
     m << "Dam-break front, " << f.preset << " preset (a/dx = " << a / dx << "): worst against Martin & Moyce at T = "

@@ -1,4 +1,4 @@
-// study-validation (issue 5, thesis sec. III.1, Fig. 9): thesis cases 1 and 2 against linear
+// study-validation (thesis sec. III.1, Fig. 9): thesis cases 1 and 2 against linear
 // theory (Biesel height, dispersion phase) and, for case 2, Stokes second order for the bound
 // second harmonic, where the Ursell number says whether it applies. Each case runs with the
 // thesis preset at the thesis's 10 particles per depth and with the modern preset at the
@@ -24,8 +24,8 @@ std::string label_of(const Run& r) {
   return "case " + std::to_string(r.thesis_case) + ", " + r.preset + " preset, " + std::to_string(r.rows) + " per depth";
 }
 
-// Tolerances (physics, README "Validation"): the first-harmonic height within 10 % of Biesel
-// (issue 5); the phase within 0.2 rad (1/30 of a period: what a 1-2 % celerity error accumulates
+// Tolerances (physics; docs/results.md, "Validation"): the first-harmonic height within 10 % of
+// Biesel; the phase within 0.2 rad (1/30 of a period: what a 1-2 % celerity error accumulates
 // over one wavelength plus the paddle's own lag); the normalised RMS difference within 0.25 (a
 // 10 % height error and a 0.2 rad phase error together give 0.22).
 constexpr double height_tol = 0.10, phase_tol = 0.2, nrms_tol = 0.25, stokes_ursell_limit = 26.0;

@@ -1,4 +1,4 @@
-// The visualisation studies of issue 5 (thesis sec. III.1):
+// The visualisation studies (thesis sec. III.1):
 //   profiles:  free-surface profiles along the flume, one line per T/8 over two periods of the
 //              steady state, offset vertically (thesis Fig. 10), cases 1 and 2;
 //   snapshots: particles coloured by speed with velocity vectors at t = 4, 6, ..., 18 s

@@ -1,4 +1,4 @@
-// The wave-decay study (issue 4): how fast regular waves lose height along a long flat
+// The wave-decay study: how fast regular waves lose height along a long flat
 // flume, for the thesis preset and the modern preset, at three resolutions;
 // what each costs. Base scenes: studies/wave-decay/base.toml (13 L, gauges 1L..10L) and
 // quick.toml (7 L, gauges 1L..4L, coarser) for CI-sized runs.
@@ -118,7 +118,7 @@ Verdict run_wave_decay(const std::string& dir, Form form, const SweepOptions& sw
       v.metrics.push_back({"stable: " + r.c.label, 0, "the run finishes (" + r.run.health.detail + ")", 1, false, ""});
       continue;
     }
-    v.metrics.push_back({"decay per wavelength, " + r.c.label, d.decay_percent_per_L, "goal of issue 4: at most 1 % per wavelength",
+    v.metrics.push_back({"decay per wavelength, " + r.c.label, d.decay_percent_per_L, "goal: at most 1 % per wavelength",
                          1.0, d.ok && d.decay_percent_per_L <= 1.0, "%/L"});
     v.metrics.push_back({"height at 1L / Biesel - 1, " + r.c.label, 100 * (d.H1_over_biesel - 1),
                          "Biesel piston transfer function", 5.0, d.ok && std::abs(d.H1_over_biesel - 1) <= 0.05, "%"});

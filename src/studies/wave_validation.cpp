@@ -40,7 +40,7 @@ std::vector<GaugeComparison> compare_with_theory(const CaseResult& r) {
   const auto& w = wave.w;
   const double a = wave.a;
   const double T = s.wavemaker.period_s, ramp = s.wavemaker.ramp_periods * T;
-  const bool sponge = s.absorber.type == "sponge";
+  const bool sponge = s.absorber.type == flume::AbsorberSpec::Type::Sponge;
   for (std::size_t g = 0; g < s.gauges.size(); ++g) {
     GaugeComparison c;
     c.gauge = s.gauges[g].name;

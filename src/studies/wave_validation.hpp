@@ -1,4 +1,4 @@
-// What the validation and sensitivity studies share (issue 5): the thesis's two validation
+// What the validation and sensitivity studies share: the thesis's two validation
 // cases as base scenes, the comparison of a run's gauge records with wave theory, and one
 // record per run (accuracy and cost) that study-accuracy-cost gathers.
 //

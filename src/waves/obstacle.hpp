@@ -11,6 +11,7 @@
 // region's own orthogonal modes (Galerkin), giving an N x N complex system (Eigen, LU).
 // R = (R_s + R_a)/2, T = (R_s - R_a)/2, so |R|^2 + |T|^2 = 1 for any truncation.
 #pragma once
+#include "waves/dispersion.hpp"
 
 namespace waves {
 
@@ -23,7 +24,7 @@ struct ObstacleResult {
 // modes: outside count N; the crest gets M = max(1, round(N (h - d) / h)) (in proportion to the
 // depth there). modes = 1 is the single-mode (plane-wave) approximation.
 ObstacleResult obstacle_reflection(double depth_m, double height_m, double width_m, double period_s,
-                                   int modes = 300, double g = 9.81);
+                                   int modes = 300, double g = standard_gravity);
 
 struct ObstacleConvergence {
   ObstacleResult at_n, at_half_n;
@@ -31,6 +32,6 @@ struct ObstacleConvergence {
   double Kr_change;        // |Kr(N) - Kr(N/2)|: an error estimate for Kr(N)
 };
 ObstacleConvergence obstacle_convergence(double depth_m, double height_m, double width_m, double period_s,
-                                         int modes = 300, double g = 9.81);
+                                         int modes = 300, double g = standard_gravity);
 
 }  // namespace waves

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "waves/dispersion.hpp"
+
 namespace waves {
 
 struct ReflectionResult {
@@ -31,7 +33,7 @@ enum class ReflectionMethod { GodaSuzuki, MansardFunke };
 // message for singular or unusable gauge placements.
 ReflectionResult separate_reflection(const std::vector<double>& t, const std::vector<std::vector<double>>& records,
                                      const std::vector<double>& positions_m, double period_s, double depth_m,
-                                     double t_from, double t_to, ReflectionMethod method, double g = 9.81);
+                                     double t_from, double t_to, ReflectionMethod method, double g = standard_gravity);
 
 // Frequency-domain Mansard & Funke for a periodic broadband record (a multisine repeating every
 // repeat_s, components at orders n, i.e. frequencies n / repeat_s): each gauge's record over a
@@ -43,6 +45,6 @@ std::vector<ReflectionResult> separate_reflection_spectrum(const std::vector<dou
                                                            const std::vector<std::vector<double>>& records,
                                                            const std::vector<double>& positions_m, double repeat_s,
                                                            const std::vector<int>& orders, double depth_m,
-                                                           double t_from, double t_to, double g = 9.81);
+                                                           double t_from, double t_to, double g = standard_gravity);
 
 }  // namespace waves

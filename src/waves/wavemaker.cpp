@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "waves/dispersion.hpp"
@@ -22,7 +23,7 @@ double flap_height_over_stroke(double kh) {
 }
 
 std::vector<EvanescentMode> piston_evanescent_modes(double h, double T, int count, double g) {
-  const double omega = 2.0 * 3.141592653589793 / T;
+  const double omega = 2.0 * std::numbers::pi / T;
   std::vector<EvanescentMode> out;
   for (double kap : evanescent_wavenumbers(omega, h, count, g)) {
     const double s = std::sin(kap * h);
@@ -74,7 +75,7 @@ std::vector<MultisineComponent> piston_multisine(double h, double repeat_s, doub
     throw std::invalid_argument("multisine: repeat_s, the band and the height must be positive");
   const std::vector<int> orders = multisine_orders(repeat_s, f_min, f_max);
   if (orders.empty()) throw std::invalid_argument("multisine: no odd multiple of 1/repeat_s lies in the band");
-  const double N = static_cast<double>(orders.size()), pi = 3.141592653589793;
+  const double N = static_cast<double>(orders.size()), pi = std::numbers::pi;
   std::vector<MultisineComponent> out;
   for (std::size_t j = 0; j < orders.size(); ++j) {
     const double f = orders[j] / repeat_s, kh = dispersion(h, 1.0 / f, g).kh;

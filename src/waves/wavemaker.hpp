@@ -2,6 +2,8 @@
 #pragma once
 #include <vector>
 
+#include "waves/dispersion.hpp"
+
 namespace waves {
 
 // Piston wavemaker: far-field height over full stroke,
@@ -17,10 +19,10 @@ double flap_height_over_stroke(double kh);
 //   |eta_n| / S = 2 sin^2(kappa_n h) / (2 kappa_n h + sin 2 kappa_n h)
 // decaying as exp(-kappa_n x) and in quadrature with the progressive wave.
 struct EvanescentMode { double kappa, amplitude_over_stroke; };
-std::vector<EvanescentMode> piston_evanescent_modes(double depth_m, double period_s, int count, double g = 9.81);
+std::vector<EvanescentMode> piston_evanescent_modes(double depth_m, double period_s, int count, double g = standard_gravity);
 // Distance from the paddle beyond which the evanescent modes' summed surface amplitude is
 // below `fraction` of the progressive wave's amplitude H/2.
-double piston_near_field_extent(double depth_m, double period_s, double fraction = 0.01, double g = 9.81);
+double piston_near_field_extent(double depth_m, double period_s, double fraction = 0.01, double g = standard_gravity);
 
 // Stokes second-order free surface (Dean & Dalrymple 1991, eq. 11.36):
 //   eta = a cos(theta) + (k a^2 / 4) cosh(kh) (2 + cosh 2kh) / sinh^3(kh) cos(2 theta).
@@ -43,6 +45,6 @@ struct MultisineComponent {
   double frequency_hz, stroke_m, phase_rad, height_m;
 };
 std::vector<MultisineComponent> piston_multisine(double depth_m, double repeat_s, double f_min_hz,
-                                                 double f_max_hz, double height_m, double g = 9.81);
+                                                 double f_max_hz, double height_m, double g = standard_gravity);
 
 }  // namespace waves

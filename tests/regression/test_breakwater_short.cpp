@@ -1,4 +1,4 @@
-// The breakwater studies' short form, as CI runs it (issue 6): the multisine over the crest
+// The breakwater studies' short form, as CI runs it: the multisine over the crest
 // d/h = 0.5, B/h = 1 and through the empty flume, modern preset at 10 particles per depth, run
 // side by side (about a minute on 2 cores), analysed by frequency-domain Mansard & Funke at
 // seven frequencies, 0.55 ... 1.15 Hz. Physical bounds:

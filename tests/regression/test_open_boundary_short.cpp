@@ -1,4 +1,4 @@
-// The open-boundary studies' short form, as CI runs it (issue 5): thesis case 1 in the study's
+// The open-boundary studies' short form, as CI runs it: thesis case 1 in the study's
 // flume (zone from 5.5 L, 1 L long) with the modern preset at 10 particles per depth, a plain
 // wall against the sponge, run side by side (about two minutes on 2 cores). Physical bounds:
 // a plain wall reflects nearly everything (decay-corrected Kr >= 0.7; 0.88 measured), the

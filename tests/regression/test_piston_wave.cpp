@@ -12,7 +12,7 @@
 // What is not met: the issue asks for Biesel's height *at x = L* within 15 %. The thesis
 // preset loses about a third of the height by L at this resolution (its artificial viscosity,
 // alpha = 0.1, acts like nu ~ alpha h c0 / 8 = 0.017 m^2/s); the message prints the number, the
-// README's verdict table records it, and issue 4's wave-decay study measures the remedies.
+// verdict table (docs/results.md) records it, and the wave-decay study measures the remedies.
 #define BOOST_TEST_MODULE piston_wave
 #include <boost/test/unit_test.hpp>
 #include <cmath>

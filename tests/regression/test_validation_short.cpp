@@ -1,5 +1,5 @@
 // The short forms of study-validation, study-profiles and the sensitivity studies, as CI runs
-// them (issue 5). Physical bounds, each with the measured value it was set against:
+// them. Physical bounds, each with the measured value it was set against:
 //  - case 1 (linear, Ursell 4.7), modern preset, 10 per depth: first-harmonic height at L within
 //    10 % of Biesel (measured -5.4 %), phase within 0.2 rad of k x (-0.05), NRMS within 0.25
 //    (0.10); the free-surface profile over the steady flume has the dispersion relation's

@@ -1,4 +1,4 @@
-// The wave-decay study's short form, as CI runs it (issue 4): the quick scene of
+// The wave-decay study's short form, as CI runs it: the quick scene of
 // studies/wave-decay (kh = 1, H/L = 0.02, gauges every half wavelength from 1 L to 4 L, a
 // sponge at the end) with the modern preset at 10 particles per depth (about a minute on
 // 2 cores). Bounds, from the full study's measurements at this resolution: decay at most

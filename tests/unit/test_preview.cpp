@@ -1,4 +1,4 @@
-// `sphflume preview` (issue 8): every ready-made scene (scenes/) and every study's scene
+// `sphflume preview`: every ready-made scene (scenes/) and every study's scene
 // (studies/) draws, as PNG and PDF, in about a second, and a figure is a real image of the
 // size the drawing asks for; an unknown extension is refused before anything is drawn.
 // (A bad scene fails preview exactly as it fails run: test_scene_errors checks each case.)

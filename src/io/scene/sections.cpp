@@ -47,7 +47,9 @@ void read_fluid(Context& c, flume::FlumeSpec& s) {
   Reader fluid = c.section("fluid");
   s.depth_m = fluid.number("depth_m", std::nullopt, 0, 1e3, true);
   s.density_kgpm3 = fluid.number("density_kgpm3", 1000.0, 0, 1e5, true);
-  s.arrangement = fluid.string("arrangement", s.arrangement, {"staggered", "square"});
+  s.arrangement = fluid.string("arrangement", s.arrangement_name(), {"staggered", "square"}) == "square"
+                      ? flume::FlumeSpec::Arrangement::Square
+                      : flume::FlumeSpec::Arrangement::Staggered;
   if (const toml::node* cn = fluid.node("column_m")) {
     c.column_line = line_of(*cn);
     const toml::array* a = cn->as_array();
@@ -112,7 +114,9 @@ void read_absorber(Context& c, flume::FlumeSpec& s) {
   Reader& top = c.top;
   if (const toml::table* at = top.table("absorber")) {
     Reader ab(*at, "absorber", file, line_of(*at));
-    s.absorber.type = ab.string("type", std::nullopt, {"none", "sponge", "vertical_plates", "horizontal_plates", "lattice"});
+    const std::vector<std::string> types(std::begin(flume::AbsorberSpec::names), std::end(flume::AbsorberSpec::names));
+    const std::string type = ab.string("type", std::nullopt, types);
+    s.absorber.type = static_cast<flume::AbsorberSpec::Type>(std::find(types.begin(), types.end(), type) - types.begin());
     if (s.absorber.is_structure()) {
       s.absorber.length_m = ab.number("length_m", std::nullopt, 0, 0.9 * s.length_m, true);
       s.absorber.spacing = static_cast<int>(ab.integer("spacing", 3, 2, 100));
@@ -121,7 +125,7 @@ void read_absorber(Context& c, flume::FlumeSpec& s) {
         ab.fail("length_m", "the structure zone [start_m, start_m + length_m] must end inside the tank (at most " +
                                 std::to_string(s.length_m) + " m)");
     }
-    if (s.absorber.type == "sponge") {
+    if (s.absorber.type == flume::AbsorberSpec::Type::Sponge) {
       s.absorber.length_m = ab.number("length_m", std::nullopt, 0, 0.5 * s.length_m, true);
       const double w = s.wavemaker.period_s > 0 ? 2.0 * std::numbers::pi / s.wavemaker.period_s : 0.0;
       s.absorber.strength_per_s = ab.number("strength_per_s", w > 0 ? std::optional<double>(2.0 * w) : std::nullopt, 0, 1e4, true);

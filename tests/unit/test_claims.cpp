@@ -1,0 +1,66 @@
+// `sphflume claims`: the report's table of thesis claims from the studies' verdicts. A claim
+// whose study has not run says so; one whose metrics all pass meets; one with a failing metric
+// misses and names it; the finding the claim names is quoted.
+#define BOOST_TEST_MODULE claims
+#include <boost/test/unit_test.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string run(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  BOOST_REQUIRE(p);
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  BOOST_TEST(pclose(p) == 0);
+  return out;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(rows_follow_the_verdicts) {
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set");
+  const fs::path dir = fs::temp_directory_path() / "sphflume_test_claims";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "studies" / "open-boundary-type");
+  fs::create_directories(dir / "studies" / "smoothing-length");
+  std::ofstream(dir / "claims.toml") << "[[claim]]\nthesis = \"vertical plates best\"\nstudy = \"open-boundary-type\"\n"
+                                        "metrics = \"Kr (decay-corrected)\"\nfinding = \"thesis\"\n"
+                                        "[[claim]]\nthesis = \"h = 1.2 dx best\"\nstudy = \"smoothing-length\"\nmetrics = \"height\"\n"
+                                        "[[claim]]\nthesis = \"not yet\"\nstudy = \"wave-decay\"\nmetrics = \"decay\"\n";
+  std::ofstream(dir / "studies" / "open-boundary-type" / "verdict.json")
+      << R"({"study": "open-boundary-type", "form": "standard", "metrics": [
+           {"name": "Kr (decay-corrected), sponge", "value": 0.029, "tolerance": 0.1, "pass": true, "unit": ""},
+           {"name": "Kr (decay-corrected), vertical plates", "value": 0.53, "tolerance": 0.1, "pass": false, "unit": ""},
+           {"name": "Kr (as measured), sponge", "value": 0.03, "tolerance": 0.1, "pass": true, "unit": ""}],
+           "findings": ["the thesis's choice does not hold by 0.41"]})";
+  std::ofstream(dir / "studies" / "smoothing-length" / "verdict.json")
+      << R"({"study": "smoothing-length", "form": "standard", "metrics": [
+           {"name": "height at 1.2 dx", "value": 1.0, "tolerance": 2.0, "pass": true, "unit": "%"}], "findings": []})";
+  const std::string out = run(std::string(bin) + " claims --claims " + (dir / "claims.toml").string() + " --studies " +
+                              (dir / "studies").string() + " --out " + (dir / "claims.tex").string());
+  BOOST_TEST_MESSAGE(out);
+  std::istringstream lines(out);
+  std::string l1, l1b, l2, l2b, l3;
+  std::getline(lines, l1); std::getline(lines, l1b); std::getline(lines, l2); std::getline(lines, l2b); std::getline(lines, l3);
+  BOOST_TEST(l1.rfind("misses", 0) == 0);
+  BOOST_TEST(l1b.find("1 of 2 metrics") != std::string::npos);  // the as-measured metric is not the claim's
+  BOOST_TEST(l1b.find("vertical plates = 0.53") != std::string::npos);
+  BOOST_TEST(l1b.find("does not hold by 0.41") != std::string::npos);
+  BOOST_TEST(l2.rfind("meets", 0) == 0);
+  BOOST_TEST(l3.rfind("not run", 0) == 0);
+  std::ifstream tex(dir / "claims.tex");
+  std::stringstream t;
+  t << tex.rdbuf();
+  BOOST_TEST(t.str().find("\\begin{longtable}") != std::string::npos);
+  BOOST_TEST(t.str().find("\\textbf{misses}") != std::string::npos);
+  fs::remove_all(dir);
+}
