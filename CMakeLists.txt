@@ -112,6 +112,7 @@ add_library(sphflume_core STATIC
   src/studies/breakwater_studies.cpp
   src/studies/breakwater_flow.cpp
   src/studies/stability.cpp
+  src/studies/stability_analysis.cpp
 )
 # GCC 12 reports -Wmaybe-uninitialized inside Eigen's AVX-512 packet code (a known false
 # positive of that compiler with -march=native); silence it for the files that use Eigen only.
@@ -164,6 +165,7 @@ sphflume_test(test_scene_errors unit tests/unit/test_scene_errors.cpp)
 sphflume_test(test_run_cache unit tests/unit/test_run_cache.cpp)
 sphflume_test(test_preview unit tests/unit/test_preview.cpp)
 sphflume_test(test_claims unit tests/unit/test_claims.cpp)
+sphflume_test(test_stability_analysis unit tests/unit/test_stability_analysis.cpp)
 sphflume_test(test_still_tank regression-short tests/regression/test_still_tank.cpp)
 sphflume_test(test_piston_wave regression tests/regression/test_piston_wave.cpp)
 sphflume_test(test_determinism regression-short tests/regression/test_determinism.cpp)

@@ -21,6 +21,7 @@
 #include "io/csv.hpp"
 #include "io/outputs.hpp"
 #include "io/plots.hpp"
+#include "studies/stability_analysis.hpp"
 #include "studies/study.hpp"
 #include "waves/dispersion.hpp"
 #include "waves/wavemaker.hpp"
@@ -83,24 +84,6 @@ std::vector<StabilityCase> suite(Form form) {
   return c;
 }
 
-std::vector<std::pair<double, double>> read_pairs(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::vector<std::pair<double, double>> out;
-  double a, b;
-  while (in >> a >> b) out.emplace_back(a, b);
-  return out;
-}
-
-// Linear interpolation of (t, y) at t; NaN outside.
-double at(const std::vector<double>& t, const std::vector<double>& y, double x) {
-  if (t.empty() || x < t.front() || x > t.back()) return NAN;
-  const auto it = std::lower_bound(t.begin(), t.end(), x);
-  if (it == t.begin()) return y.front();
-  const std::size_t k = static_cast<std::size_t>(it - t.begin());
-  const double s = (x - t[k - 1]) / (t[k] - t[k - 1]);
-  return y[k - 1] + s * (y[k] - y[k - 1]);
-}
 
 // The presets' colours, as in the other studies' figures (blue: thesis, red: modern).
 const char* colour_of(const std::string& preset) { return preset == "thesis" ? "#1f4f9f" : "#b03000"; }
@@ -178,9 +161,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
         stake = *std::max_element(r.wall_work.begin(), r.wall_work.end());
         c.energy_note = "E(t) - E(0) - W_paddle(t) over the paddle's work";
       }
-      double excess = 0;
-      for (std::size_t i = 0; i < r.energy.size(); ++i)
-        excess = std::max(excess, r.energy[i] - r.energy.front() - r.wall_work[i]);
+      const double excess = energy_gained_beyond_work(r.energy, r.wall_work);
       c.energy_rise = stake > 0 ? excess / stake : NAN;
       c.paddle_work = sc.kind == Kind::front || sc.kind == Kind::pressure ? 0.0 : stake;
     }
@@ -192,12 +173,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
       double stopped = wt.front();
       for (std::size_t i = wx.size(); i-- > 0;)
         if (wx[i] != 0.0) { stopped = wt[std::min(i + 1, wt.size() - 1)]; break; }
-      double low = 1e300, rise = 0;
-      for (std::size_t i = 0; i < r.energy.size(); ++i) {
-        if (r.energy_t[i] < stopped) continue;
-        low = std::min(low, r.energy[i]);
-        rise = std::max(rise, r.energy[i] - low);
-      }
+      const double rise = energy_rise_after(r.energy_t, r.energy, stopped);
       c.rest_rise = c.paddle_work > 0 ? rise / c.paddle_work : NAN;
       c.rest_from_s = stopped;
     }
@@ -263,31 +239,10 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
       if (!std::isfinite(f.impact_T) && f.Z.back() >= r.spec.length_m / a - 1e-9) f.impact_T = f.T.back();
     }
     // Up to the impact (Z < 3.9: the measured points before the wall at Z = 4), both of Martin &
-    // Moyce's n^2 = 2 series.
-    double worst = 0, worst_T = 0, worst_ko = 0;
-    std::ostringstream pts;
-    pts.precision(3);
-    for (const auto* series : {&mm2, &mm1})
-      for (const auto& [T, Z] : *series) {
-        if (Z >= 3.9) continue;
-        const double z = at(f.T, f.Z, T);
-        const double e = std::abs(z / Z - 1.0);
-        if (e > worst) { worst = e; worst_T = T; }
-        pts << " T = " << T << ": " << z << " vs " << Z << ";";
-      }
-    for (const auto& [T, Z] : ko)
-      if (Z < 3.9 && T > 0) worst_ko = std::max(worst_ko, std::abs(at(f.T, f.Z, T) / Z - 1.0));
-    // The experiments released their columns by bursting a diaphragm or lifting a gate, which
-    // takes a moment: the same comparison with the SPH front delayed by the T0 in [0, 0.6] that
-    // fits best (a finding, not the metric).
-    double best_T0 = 0, best_shifted = 1e9;
-    for (double T0 = 0; T0 <= 0.6 + 1e-9; T0 += 0.005) {
-      double w = 0;
-      for (const auto* series : {&mm2, &mm1})
-        for (const auto& [T, Z] : *series)
-          if (Z < 3.9) w = std::max(w, std::abs(at(f.T, f.Z, T - T0) / Z - 1.0));
-      if (w < best_shifted) { best_shifted = w; best_T0 = T0; }
-    }
+    // Moyce's n^2 = 2 series; the release delay that fits best is a finding, not the metric.
+    const FrontComparison fc = compare_front(f.T, f.Z, mm2, mm1, ko);
+    const double worst = fc.worst, worst_T = fc.worst_T, worst_ko = fc.worst_ko, best_T0 = fc.best_T0,
+                 best_shifted = fc.best_shifted;
     v.metrics.push_back({"max |Z/Z_MM - 1| up to the impact, dam break, " + f.preset, worst,
                          "Martin & Moyce (1952), a = 2.25 and 1.125 in; target: within 5 %", front_tolerance, worst <= front_tolerance, ""});
     std::ostringstream m;
@@ -296,7 +251,7 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
       << worst_T << " (" << 100 * worst << " %); against Koshizuka & Oka within " << 100 * worst_ko
       << " %; reaches the far wall at T = " << f.impact_T << ". Delayed by T0 = " << best_T0 << " (t0 = "
       << 1e3 * best_T0 / scale << " ms, the release of the experiments' columns took a moment) it is within "
-      << 100 * best_shifted << " % of Martin & Moyce. Z(T):" << pts.str();
+      << 100 * best_shifted << " % of Martin & Moyce. Z(T):" << fc.points;
     v.findings.push_back(m.str());
     fronts.push_back(f);
   }
@@ -309,10 +264,6 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
   const auto& l975 = lob.column("p97.5", "lobovsky2014_sensor2.csv");
   const double band_lo = *std::max_element(l25.begin(), l25.end()), band_hi = *std::max_element(l975.begin(), l975.end());
   const double median_peak = *std::max_element(l50.begin(), l50.end());
-  auto first_above = [](const std::vector<double>& t, const std::vector<double>& p, double level) -> double {
-    for (std::size_t i = 0; i < p.size(); ++i) if (p[i] > level) return t[i];
-    return NAN;
-  };
   const double impact_lo = first_above(lt, l975, 0.2), impact_hi = first_above(lt, l25, 0.2);
   struct Pressure { std::string preset; std::vector<double> tt, p; double peak, peak_at, impact; };
   std::vector<Pressure> pressures;
@@ -324,11 +275,13 @@ Verdict run_stability(const std::string& dir, Form form, const SweepOptions& swe
     for (std::size_t i = 0; i < r.t.size(); ++i) {
       p.tt.push_back(r.t[i] / T);
       p.p.push_back(r.probe[2][i] / rho_gH);
-      if (p.p.back() > p.peak) { p.peak = p.p.back(); p.peak_at = p.tt.back(); }
     }
+    const PeakComparison pc = compare_peak(p.tt, p.p, band_lo, band_hi);
+    p.peak = pc.peak;
+    p.peak_at = pc.peak_at;
     p.impact = first_above(p.tt, p.p, 0.2);
-    const bool inside = p.peak >= band_lo && p.peak <= band_hi;
-    const double miss = inside ? 0.0 : (p.peak < band_lo ? band_lo - p.peak : p.peak - band_hi);
+    const bool inside = pc.inside;
+    const double miss = pc.miss;
     v.metrics.push_back({"impact peak p/(rho g H) outside the 2.5-97.5 % band, dam break, " + p.preset, miss,
                          "Lobovsky et al. (2014) sensor 2: peak band [" + std::to_string(band_lo).substr(0, 5) + ", " +
                              std::to_string(band_hi).substr(0, 5) + "]",
