@@ -43,7 +43,8 @@ Action add_study_command(CLI::App& app) {
     const std::string out = a->out.empty() ? "out/studies/" + a->name : a->out;
     std::filesystem::create_directories(out);
     const studies::SweepOptions sweep{a->jobs, a->no_cache ? "" : a->cache};
-    const studies::Verdict v = it->second(out, a->quick ? studies::Form::quick : a->full ? studies::Form::full : studies::Form::standard, sweep);
+    const studies::Form form = a->quick ? studies::Form::quick : a->full ? studies::Form::full : studies::Form::standard;
+    const studies::Verdict v = studies::run_study(a->name, out, form, sweep);
     return studies::write_verdict(out, v);
   };
 }

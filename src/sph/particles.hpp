@@ -1,6 +1,7 @@
 // Particle storage, structure of arrays (one std::vector per field).
-// Fluid particles carry the full WCSPH state; wall particles carry only position,
-// velocity and the rigid body they belong to (walls are moved by prescribed motions).
+// Fluid particles carry the full WCSPH state; wall particles carry position, velocity and the
+// rigid body they belong to (walls are moved by prescribed motions), and with dummy-particle
+// walls the pressure, density and velocity extrapolated from the fluid.
 #pragma once
 #include <cstddef>
 #include <cstdint>

@@ -40,7 +40,6 @@ std::string describe(const RunRecord& r) {
 }  // namespace
 
 Verdict run_accuracy_cost(const std::string& dir, Form form, const SweepOptions& /*sweep*/) {
-  const auto t0 = std::chrono::steady_clock::now();
   const std::filesystem::path studies_dir = std::filesystem::path(dir).parent_path();
   std::vector<RunRecord> runs;
   for (const auto& s : sources) {
@@ -212,7 +211,6 @@ Verdict run_accuracy_cost(const std::string& dir, Form form, const SweepOptions&
   }
   tex << "\\bottomrule\\end{tabular}\\caption{Every run, cheapest first.}\\end{table}\n" << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
-  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
 }
 

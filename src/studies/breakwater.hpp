@@ -78,10 +78,6 @@ CurveOutcome analyse_broadband(const CaseResult& r, const Geometry* g);
 // A regular run: the same separation at its one period, over the whole periods of the window.
 SpectralPoint analyse_regular(const CaseResult& r, const Geometry& g);
 
-inline double elapsed_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // Gauge indices in base.toml.
 constexpr std::size_t seaward_gauges[3] = {0, 1, 2}, crest_gauge = 3, lee_gauges[3] = {4, 5, 6};
 

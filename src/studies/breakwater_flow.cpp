@@ -48,7 +48,6 @@ struct GaugeHarmonics {
 }  // namespace
 
 Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOptions& sweep) {
-  const auto t0 = std::chrono::steady_clock::now();
   std::vector<SurfaceRun> runs;
   if (form == Form::quick) runs = {{"H/h1 = 0.1", &coarse_resolution, linear_h_over_h1}};
   else {
@@ -248,12 +247,10 @@ Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOpt
   tex << "\\bottomrule\\end{tabular}\\caption{Reflection and transmission of the regular waves.}\\end{table}\n"
       << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
-  v.wall_time_s = elapsed_since(t0);
   return v;
 }
 
 Verdict run_breakwater_velocity(const std::string& dir, Form form, const SweepOptions& sweep) {
-  const auto t0 = std::chrono::steady_clock::now();
   const Resolution& res_used = form == Form::quick ? coarse_resolution : production_resolution;
   const double T = multisine_repeat_s / order, H = linear_h_over_h1 * crest.crest_depth_m();
   Case k = regular_case(crest, res_used, order, H);
@@ -323,7 +320,6 @@ Verdict run_breakwater_velocity(const std::string& dir, Form form, const SweepOp
   tex << "\\caption{Thesis Fig.~16: velocity near the crest at phases 0, T/4, T/2, 3T/4 of the last period.}\\end{figure}\n"
       << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
-  v.wall_time_s = elapsed_since(t0);
   return v;
 }
 

@@ -201,7 +201,6 @@ bool thin_gap(const Geometry& g, const Resolution& r) {
 }
 
 Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, const SweepOptions& sweep) {
-  const auto t0 = std::chrono::steady_clock::now();
   const std::string base = "studies/breakwater/base.toml";
   const auto res_list = resolutions(form, cs.thesis_too);
   const Resolution* judge_res = form == Form::quick ? &coarse_resolution : &production_resolution;
@@ -463,7 +462,6 @@ Verdict run_curves(const CurveStudy& cs, const std::string& dir, Form form, cons
          "10\\,\\% at the production resolution).}\\end{table}\n";
   tex << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
-  v.wall_time_s = elapsed_since(t0);
   return v;
 }
 

@@ -139,7 +139,6 @@ std::string short_label(std::string s) {
 Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>& absorbers,
                           const std::vector<PresetForm>& forms, const std::string& dir, const SweepOptions& sweep, const std::string& what,
                           const std::string& thesis_best) {
-  const auto t0 = std::chrono::steady_clock::now();
   const std::string base = base_scene;
   const double L = base_wavelength_m();
   std::vector<Case> cases;
@@ -299,7 +298,6 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
            "drawing): vertical plates, horizontal plates and a lattice of single wall particles.}\\end{figure}\n";
   tex << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
-  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
 }
 

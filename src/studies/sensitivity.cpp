@@ -160,8 +160,7 @@ void plot_heights(const std::string& stem, const std::string& title, const std::
   }
 }
 
-Verdict finish(const std::string& study, Form form, const std::string& dir, const SweepOutcome& o,
-               std::chrono::steady_clock::time_point t0) {
+Verdict finish(const std::string& study, Form form, const std::string& dir, const SweepOutcome& o) {
   Verdict v;
   v.study = study;
   v.form = form;
@@ -174,7 +173,6 @@ Verdict finish(const std::string& study, Form form, const std::string& dir, cons
       csv.out() << '"' << o.res[k].c.label << "\"," << c.gauge << "," << c.x_over_L << "," << c.periods << ","
                 << c.H1_over_biesel << "," << c.phase_error_rad << "," << c.a2_m << "," << c.nrms_linear << "\n";
   csv.commit();
-  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
 }
 
@@ -190,7 +188,6 @@ std::size_t best_run(const SweepOutcome& o, const std::function<bool(std::size_t
 }  // namespace
 
 Verdict run_smoothing_length(const std::string& dir, Form form, const SweepOptions& sweep) {
-  const auto t0 = std::chrono::steady_clock::now();
   const int rows = form == Form::quick ? 5 : 10;
   std::vector<Variant> vs;
   for (double h : {0.8, 1.0, 1.2, 1.5, 2.0}) {
@@ -199,7 +196,7 @@ Verdict run_smoothing_length(const std::string& dir, Form form, const SweepOptio
     vs.push_back({l.str(), "thesis", rows, h});
   }
   const auto o = run_variants("smoothing-length", vs, sweep);
-  Verdict v = finish("smoothing-length", form, dir, o, t0);
+  Verdict v = finish("smoothing-length", form, dir, o);
   std::vector<double> xs;
   for (const auto& x : vs) xs.push_back(x.h_over_dx);
   std::ostringstream title;
@@ -245,12 +242,10 @@ Verdict run_smoothing_length(const std::string& dir, Form form, const SweepOptio
   const std::string tex = section_tex("smoothing-length", "Sensitivity to the smoothing length", intro.str(), o, "$h$",
                                       "First-harmonic height against $h/\\Delta x$ at the three gauges.", v.findings);
   io::write_text_atomically(dir + "/section.tex", tex);
-  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
 }
 
 Verdict run_particle_count(const std::string& dir, Form form, const SweepOptions& sweep) {
-  const auto t0 = std::chrono::steady_clock::now();
   std::vector<Variant> vs;
   auto add = [&](const std::string& preset, int rows) {
     vs.push_back({preset + " preset, " + std::to_string(50 * rows) + " x " + std::to_string(rows), preset, rows, 0});
@@ -267,7 +262,7 @@ Verdict run_particle_count(const std::string& dir, Form form, const SweepOptions
     }
   }
   const auto o = run_variants("particle-count", vs, sweep);
-  Verdict v = finish("particle-count", form, dir, o, t0);
+  Verdict v = finish("particle-count", form, dir, o);
   std::vector<double> xs;
   std::vector<std::string> series;
   for (const auto& x : vs) {
@@ -312,7 +307,6 @@ Verdict run_particle_count(const std::string& dir, Form form, const SweepOptions
       "20~m tank $\\times$ rows over the depth) and finer, with the thesis preset, and the modern preset beside it.",
       o, "run", "First-harmonic height against the particles per depth.", v.findings);
   io::write_text_atomically(dir + "/section.tex", tex);
-  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
 }
 

@@ -225,6 +225,14 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
   return out;
 }
 
+Verdict run_study(const std::string& name, const std::string& out_dir, Form form, const SweepOptions& sweep) {
+  const StudyFn& study = registry().at(name);
+  const auto t0 = std::chrono::steady_clock::now();
+  Verdict v = study(out_dir, form, sweep);
+  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
 int write_verdict(const std::string& dir, const Verdict& v) {
   io::write_text_atomically(dir + "/verdict.json", v.to_json().dump(2) + "\n");
   bool all = true;

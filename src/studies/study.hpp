@@ -1,6 +1,6 @@
 // What every study shares: a sweep of scenes run in-process (independent runs in parallel,
 // one thread each), the verdict (metrics with reference, tolerance and pass, findings, the
-// wall time it cost) and the files of the study anatomy (DESIGN.md): verdict.json, CSV,
+// wall time it cost) and the files of a study (studies/README.md): verdict.json, CSV,
 // figures, section.tex, all under out/studies/<name>/.
 #pragma once
 #include <functional>
@@ -91,6 +91,11 @@ inline std::vector<CaseResult> run_sweep(const std::string& base_scene, const st
 // A study is a function of (output directory, form, how to run its sweeps) -> verdict; it writes its own files.
 using StudyFn = std::function<Verdict(const std::string& out_dir, Form form, const SweepOptions& sweep)>;
 const std::map<std::string, StudyFn>& registry();
+
+// The one runner: runs the registered study `name` into out_dir in the given form, timing it
+// (the verdict's wall_time_s is set here, nowhere else). Throws std::out_of_range for an
+// unknown name.
+Verdict run_study(const std::string& name, const std::string& out_dir, Form form, const SweepOptions& sweep);
 
 // Writes verdict.json (atomically) and returns the process exit code: 0 when every metric
 // passes, 4 when some miss (the study ran; its verdict says what missed).

@@ -33,7 +33,6 @@ constexpr double height_tol = 0.10, phase_tol = 0.2, nrms_tol = 0.25, stokes_urs
 }  // namespace
 
 Verdict run_validation(const std::string& dir, Form form, const SweepOptions& sweep) {
-  const auto t0 = std::chrono::steady_clock::now();
   std::vector<Run> runs;
   if (form == Form::quick) {
     runs = {{1, "modern", 10, true}, {2, "modern", 10, true}};
@@ -146,7 +145,6 @@ Verdict run_validation(const std::string& dir, Form form, const SweepOptions& sw
   }
   tex << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
-  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
 }
 

@@ -64,7 +64,6 @@ double celerity_between(const std::vector<double>& x, const std::vector<double>&
 }  // namespace
 
 Verdict run_profiles(const std::string& dir, Form form, const SweepOptions& sweep) {
-  const auto t0 = std::chrono::steady_clock::now();
   Verdict v;
   v.study = "profiles";
   v.form = form;
@@ -181,12 +180,10 @@ Verdict run_profiles(const std::string& dir, Form form, const SweepOptions& swee
   csv.commit();
   tex << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
-  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
 }
 
 Verdict run_snapshots(const std::string& dir, Form form, const SweepOptions& sweep) {
-  const auto t0 = std::chrono::steady_clock::now();
   Verdict v;
   v.study = "snapshots";
   v.form = form;
@@ -252,7 +249,6 @@ Verdict run_snapshots(const std::string& dir, Form form, const SweepOptions& swe
   }
   tex << findings_tex(v.findings);
   io::write_text_atomically(dir + "/section.tex", tex.str());
-  v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
 }
 
