@@ -78,7 +78,7 @@ std::string tex_table(const std::vector<Row>& rows) {
        "\\section*{The thesis's results and sphflume's}\n"
        "Each result of the thesis, the study that tests it, what sphflume measured and the verdict against the "
        "tolerance the study states (section of each study below).\n\n"
-       "{\\small\\begin{longtable}{p{4.6cm}p{9.2cm}p{1.6cm}}\n\\toprule\nthesis claim & sphflume's result & verdict\\\\\n"
+       "{\\small\\begin{longtable}{>{\\raggedright\\arraybackslash}p{4.6cm}>{\\raggedright\\arraybackslash}p{9.2cm}p{1.6cm}}\n\\toprule\nthesis claim & sphflume's result & verdict\\\\\n"
        "\\midrule\\endhead\n";
   for (const Row& r : rows)
     t << studies::tex_escape(r.thesis) << " (\\texttt{" << studies::tex_escape(r.study) << "}) & "
