@@ -217,3 +217,74 @@ BOOST_AUTO_TEST_CASE(with_no_effect_listed_the_rates_are_the_bare_scheme) {
   BOOST_TEST(worst_a <= 1e-10 * scale_a);
   BOOST_TEST(worst_d <= 1e-10 * scale_d);
 }
+
+namespace {
+// Two fluid particles at rho0 (p = 0) on the x axis, 0.8 h apart, with velocities vx_a, vx_b.
+sph::Solver pair_of(double vx_a, double vx_b, const sph::PhysicsConfig& cfg) {
+  sph::FluidParticles f;
+  f.resize(2, false);
+  f.mass = 0.4;
+  const double r = 0.8 * cfg.smoothing_length_m;
+  f.x = {0.5, 0.5 + r};
+  f.y = {0.5, 0.5};
+  f.vx = {vx_a, vx_b};
+  f.vy = {0.0, 0.0};
+  f.rho = {1000.0, 1000.0};
+  f.id = {0, 1};
+  return sph::Solver(cfg, f, sph::WallParticles{}, {});
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(artificial_viscosity_is_monaghans_pi_on_an_approaching_pair_and_nothing_on_a_receding_one) {
+  // Monaghan & Gingold (1983): Pi_ij = (-alpha c mu + beta mu^2) / rho, mu = h v_ij.r_ij / (r^2 + 0.01 h^2);
+  // with p = 0 the momentum equation leaves dv_i/dt = -m Pi_ij grad_i W_ij.
+  sph::PhysicsConfig cfg;
+  cfg.kernel = sph::KernelType::CubicSpline;
+  cfg.spacing_m = 0.01;
+  cfg.smoothing_length_m = 0.012;
+  cfg.eos.c0 = 10.0;
+  cfg.domain = {0.0, 0.0, 1.0, 1.0};
+  const double alpha = 0.3, beta = 0.7;
+  cfg.effects.set(sph::ArtificialViscosity{alpha, beta});
+  const double h = cfg.smoothing_length_m, r = 0.8 * h, m = 0.4;
+  const sph::CubicSpline W(h);
+  const double F = W.grad_over_r(r);  // grad_i W_ij = F r_ij
+  // Particle 0 moves towards particle 1 (x_0 < x_1): v_01 = 0.2, r_01 = -r, v.r < 0.
+  const sph::Solver approaching = pair_of(0.2, 0.0, cfg);
+  const auto& a = approaching.fluid();
+  const std::size_t i0 = a.id[0] == 0 ? 0 : 1;
+  const double mu = h * (0.2 * -r) / (r * r + 0.01 * h * h);
+  const double Pi = (-alpha * cfg.eos.c0 * mu + beta * mu * mu) / 1000.0;
+  const double expected = -m * Pi * F * -r;
+  BOOST_TEST(a.ax[i0] == expected, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(std::abs(a.ax[i0]) > 1e-3);
+  const sph::Solver receding = pair_of(-0.2, 0.0, cfg);
+  BOOST_TEST(max_abs(receding.fluid().ax) == 0.0);  // p = 0 and no viscosity between receding particles
+}
+
+BOOST_AUTO_TEST_CASE(lennard_jones_wall_is_monaghans_force_inside_r0_and_nothing_beyond) {
+  // Monaghan (1994): f = D [(r0/r)^4 - (r0/r)^2] r_vec / r^2 for r < r0, per unit mass.
+  const double D = 2.0, r0 = 0.01;
+  sph::PhysicsConfig cfg;
+  cfg.spacing_m = r0;
+  cfg.smoothing_length_m = 1.2 * r0;
+  cfg.eos.c0 = 10.0;
+  cfg.domain = {-1.0, -1.0, 1.0, 1.0};
+  sph::LennardJonesWall lj;
+  lj.D = D;
+  lj.r0 = r0;
+  cfg.effects.set(lj);
+  for (const double r : {0.5 * r0, 0.9 * r0, 1.1 * r0}) {
+    sph::FluidParticles f;
+    f.resize(1, false);
+    f.mass = 0.1;
+    f.x = {0.0}; f.y = {r}; f.vx = {0.0}; f.vy = {0.0}; f.rho = {1000.0}; f.id = {0};
+    sph::WallParticles w;
+    w.add(0.0, 0.0, 0);
+    const sph::Solver s(cfg, f, w, {});
+    const double q2 = (r0 / r) * (r0 / r);
+    const double expected = r < r0 ? D * (q2 * q2 - q2) / (r * r) * r : 0.0;
+    BOOST_TEST(s.fluid().ay[0] == expected, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(s.fluid().ax[0] == 0.0);
+  }
+}
