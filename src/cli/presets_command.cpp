@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include <cstdio>
 
@@ -33,23 +32,20 @@ std::string value_text(const nlohmann::json& v) {
 
 nlohmann::json presets_json() {
   nlohmann::json out{{"presets", nlohmann::json::array()}, {"effects", nlohmann::json::array()}};
-  const toml::table root = toml::parse(io::presets_toml(), std::string_view("presets.toml"));
   for (const std::string& name : io::preset_names()) {
     const flume::FlumeSpec s = resolved(name);
     nlohmann::json effects = nlohmann::json::array();
     s.effects.for_each([&](const auto& e) {
       if (e) effects.push_back({{"name", std::string(std::decay_t<decltype(*e)>::name)}, {"parameters", io::effect_parameters_json(*e, false)}});
     });
-    std::ostringstream table;
-    table << toml::toml_formatter(*root[name].as_table());
     out["presets"].push_back({{"name", name},
-                              {"description", root[name]["description"].value_or(std::string())},
+                              {"description", io::preset_description(name)},
                               {"kernel", sph::kernel_name(s.kernel)},
                               {"smoothing_ratio", s.smoothing_ratio},
                               {"arrangement", s.arrangement_name()},
                               {"integrator", sph::integrator_name(s.integrator)},
                               {"effects", effects},
-                              {"toml", table.str()}});
+                              {"toml", io::preset_text(name)}});
   }
   sph::EffectSet{}.for_each([&](const auto& slot) {
     using E = typename std::decay_t<decltype(slot)>::value_type;

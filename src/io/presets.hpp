@@ -10,5 +10,8 @@ namespace io {
 std::string_view presets_toml();
 // The presets' names, in the file's order.
 std::vector<std::string> preset_names();
+// One preset's description and its table as TOML (for `sphflume presets`).
+std::string preset_description(const std::string& name);
+std::string preset_text(const std::string& name);
 
 }  // namespace io

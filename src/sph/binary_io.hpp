@@ -46,6 +46,15 @@ void get(std::istream& in, std::vector<T>& v, std::uint64_t max_size) {
     throw std::runtime_error("checkpoint is truncated");
 }
 
+// A field that must have exactly `expect` values for this scene; `what` names it in the error.
+template <class T>
+void get_exactly(std::istream& in, std::vector<T>& v, std::size_t expect, const char* what) {
+  get(in, v, expect);
+  if (v.size() != expect)
+    throw std::runtime_error(std::string("the checkpoint's ") + what + " do not fit this scene (" +
+                             std::to_string(v.size()) + " values, the scene builds " + std::to_string(expect) + ")");
+}
+
 inline void get(std::istream& in, std::string& s, std::uint64_t max_size) {
   std::uint64_t n = 0;
   get(in, n);

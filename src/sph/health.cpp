@@ -7,15 +7,18 @@
 namespace sph {
 
 namespace {
-// What is wrong with particle i, or "" (the first failing test in this order).
-std::string fault(const FluidParticles& f, std::size_t i, double rho0, double bound, const Box& d) {
-  const double di = std::abs(f.rho[i] / rho0 - 1.0);
+enum class Fault { none, non_finite, left_tank, density };
+const char* fault_name(Fault q) {
+  return q == Fault::non_finite ? "non-finite state" : q == Fault::left_tank ? "left the tank" : "density";
+}
+// What is wrong with particle i (the first failing test in this order); di its |rho/rho0 - 1|.
+Fault fault_of(const FluidParticles& f, std::size_t i, double di, double bound, const Box& d) {
   if (!(std::isfinite(f.x[i]) && std::isfinite(f.y[i]) && std::isfinite(f.vx[i]) && std::isfinite(f.vy[i]) &&
         std::isfinite(di)))
-    return "non-finite state";
-  if (!(f.x[i] >= d.xmin && f.x[i] <= d.xmax && f.y[i] >= d.ymin && f.y[i] <= d.ymax)) return "left the tank";
-  if (di > bound) return "density";
-  return "";
+    return Fault::non_finite;
+  if (!(f.x[i] >= d.xmin && f.x[i] <= d.xmax && f.y[i] >= d.ymin && f.y[i] <= d.ymax)) return Fault::left_tank;
+  if (di > bound) return Fault::density;
+  return Fault::none;
 }
 }  // namespace
 
@@ -29,10 +32,7 @@ Health check_fluid_health(const FluidParticles& f, const PhysicsConfig& config, 
 #pragma omp parallel for schedule(static) reduction(max : dev) reduction(+ : bad)
   for (std::size_t i = 0; i < n; ++i) {
     const double di = std::abs(f.rho[i] / rho0 - 1.0);
-    const bool finite = std::isfinite(f.x[i]) && std::isfinite(f.y[i]) &&
-                        std::isfinite(f.vx[i]) && std::isfinite(f.vy[i]) && std::isfinite(di);
-    const bool inside = f.x[i] >= d.xmin && f.x[i] <= d.xmax && f.y[i] >= d.ymin && f.y[i] <= d.ymax;
-    if (!finite || !inside || di > bound) ++bad;
+    if (fault_of(f, i, di, bound, d) != Fault::none) ++bad;
     else dev = std::max(dev, di);
   }
   max_deviation_seen = std::max(max_deviation_seen, dev);
@@ -41,8 +41,8 @@ Health check_fluid_health(const FluidParticles& f, const PhysicsConfig& config, 
   std::size_t worst = n;
   std::string what;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string q = fault(f, i, rho0, bound, d);
-    if (!q.empty() && (worst == n || f.id[i] < f.id[worst])) { worst = i; what = q; }
+    const Fault q = fault_of(f, i, std::abs(f.rho[i] / rho0 - 1.0), bound, d);
+    if (q != Fault::none && (worst == n || f.id[i] < f.id[worst])) { worst = i; what = fault_name(q); }
   }
   Health h{false, what, "", step, time_s, f.id[worst], 0};
   std::ostringstream s;

@@ -71,12 +71,7 @@ void Neighbours::save(std::ostream& out) const {
 }
 
 void Neighbours::load(std::istream& in, std::size_t n, std::size_t nw) {
-  auto fixed = [&](std::vector<double>& v, std::size_t expect, const char* what) {
-    binary::get(in, v, expect);
-    if (v.size() != expect)
-      throw std::runtime_error(std::string("the checkpoint's ") + what + " do not fit this scene (" +
-                               std::to_string(v.size()) + " values, the scene builds " + std::to_string(expect) + ")");
-  };
+  auto fixed = [&](std::vector<double>& v, std::size_t expect, const char* what) { binary::get_exactly(in, v, expect, what); };
   fixed(x_ref_, n, "list positions");
   fixed(y_ref_, n, "list positions");
   const std::size_t nr = has_wall_lists() ? nw : 0;

@@ -40,12 +40,7 @@ void Solver::load_state(std::istream& in) {
   if (magic != state_magic) throw std::runtime_error("not a solver state");
   auto& f = fluid_;
   const std::size_t n = f.size(), nw = walls_.size();
-  auto fixed = [&](auto& v, std::size_t expect, const char* what) {
-    get(in, v, expect);
-    if (v.size() != expect)
-      throw std::runtime_error(std::string("the checkpoint's ") + what + " do not fit this scene (" +
-                               std::to_string(v.size()) + " values, the scene builds " + std::to_string(expect) + ")");
-  };
+  auto fixed = [&](auto& v, std::size_t expect, const char* what) { binary::get_exactly(in, v, expect, what); };
   const std::size_t ne = config_.has<EnergyEquation>() ? n : 0;
   for (auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.rho}) fixed(*v, n, "fluid particles");
   for (auto* v : {&f.e}) fixed(*v, ne, "energy fields");

@@ -29,6 +29,19 @@ std::vector<std::string> preset_names() {
 }
 
 namespace scene {
+const toml::table& preset_table(const std::string& name);
+}  // namespace scene
+
+std::string preset_description(const std::string& name) {
+  return scene::preset_table(name)["description"].value_or(std::string());
+}
+std::string preset_text(const std::string& name) {
+  std::ostringstream s;
+  s << toml::toml_formatter(scene::preset_table(name));
+  return s.str();
+}
+
+namespace scene {
 
 const toml::table& preset_table(const std::string& name) {
   const toml::table* t = presets_root()[name].as_table();

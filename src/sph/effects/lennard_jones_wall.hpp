@@ -49,7 +49,6 @@ struct LennardJonesWall {
     const double s2 = r02 / r2;  // (r0/r)^2
     return D * (s2 * s2 - s2) / r2;
   }
-  double factor(double r2) const { return (r2 >= r0 * r0 || r2 <= 0.0) ? 0.0 : factor_inside(*D, r0 * r0, r2); }
 
   // The pass (a gather over each fluid particle's wall neighbours): adds to ax, ay. With Power,
   // also adds to power[i] the rate of work per unit mass the walls do on i, sum_k f_ik . v_k
