@@ -98,21 +98,12 @@ add_library(sphflume_core STATIC
   src/io/plots.cpp
   src/io/preview.cpp
   src/io/csv.cpp
+  src/io/figure.cpp
+  src/io/tex.cpp
+  src/studies/sweep.cpp
   src/studies/study.cpp
-  ${SPHFLUME_IDENTITY_HEADER}
-  src/studies/registry.cpp
-  src/studies/wave_decay.cpp
-  src/studies/open_boundary.cpp
-  src/studies/wave_validation.cpp
-  src/studies/validation.cpp
-  src/studies/sensitivity.cpp
-  src/studies/visualisation.cpp
-  src/studies/accuracy_cost.cpp
-  src/studies/breakwater.cpp
-  src/studies/breakwater_studies.cpp
-  src/studies/breakwater_flow.cpp
-  src/studies/stability.cpp
   src/studies/stability_analysis.cpp
+  ${SPHFLUME_IDENTITY_HEADER}
 )
 # GCC 12 reports -Wmaybe-uninitialized inside Eigen's AVX-512 packet code (a known false
 # positive of that compiler with -march=native); silence it for the files that use Eigen only.
@@ -128,6 +119,15 @@ target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL:
   Boost::iostreams Boost::system Boost::filesystem)
 target_compile_definitions(sphflume_core PUBLIC TOML_EXCEPTIONS=1)
 
+# The studies: every file under src/studies/ but the skeleton (in the library above) is one
+# study and registers itself (studies::register_study); adding a study is adding its file. An
+# object library, so that each study's registration is linked in though nothing calls it by name.
+file(GLOB SPHFLUME_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/studies/*.cpp)
+list(REMOVE_ITEM SPHFLUME_STUDY_SOURCES ${CMAKE_SOURCE_DIR}/src/studies/sweep.cpp ${CMAKE_SOURCE_DIR}/src/studies/study.cpp
+  ${CMAKE_SOURCE_DIR}/src/studies/stability_analysis.cpp)
+add_library(sphflume_studies OBJECT ${SPHFLUME_STUDY_SOURCES})
+target_link_libraries(sphflume_studies PUBLIC sphflume_core)
+
 add_executable(sphflume
   src/cli/main.cpp
   src/cli/run_command.cpp
@@ -140,13 +140,13 @@ add_executable(sphflume
   src/cli/presets_command.cpp
   src/cli/claims_command.cpp
 )
-target_link_libraries(sphflume PRIVATE sphflume_core CLI11::CLI11)
+target_link_libraries(sphflume PRIVATE sphflume_studies sphflume_core CLI11::CLI11)
 
 enable_testing()
 # Labels: unit, regression-short (seconds to a minute), regression (minutes), stability.
 function(sphflume_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE sphflume_core Boost::unit_test_framework)
+  target_link_libraries(${name} PRIVATE sphflume_studies sphflume_core Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
     SPHFLUME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
@@ -166,6 +166,7 @@ sphflume_test(test_run_cache unit tests/unit/test_run_cache.cpp)
 sphflume_test(test_preview unit tests/unit/test_preview.cpp)
 sphflume_test(test_claims unit tests/unit/test_claims.cpp)
 sphflume_test(test_stability_analysis unit tests/unit/test_stability_analysis.cpp)
+sphflume_test(test_study_skeleton unit tests/unit/test_study_skeleton.cpp)
 sphflume_test(test_still_tank regression-short tests/regression/test_still_tank.cpp)
 sphflume_test(test_piston_wave regression tests/regression/test_piston_wave.cpp)
 sphflume_test(test_determinism regression-short tests/regression/test_determinism.cpp)

@@ -4,15 +4,14 @@ BUILD   ?= build
 OUT     ?= out
 JOBS    ?= $(shell nproc)
 SPHFLUME = $(BUILD)/sphflume
-# The studies `sphflume study --list` knows (src/studies/registry.cpp); their base scenes are under studies/.
-STUDIES  = wave-decay open-boundary-type open-boundary-spacing open-boundary-length validation profiles snapshots \
-           smoothing-length particle-count accuracy-cost \
-           breakwater-surface breakwater-velocity reflection-frequency reflection-height reflection-width \
-           stability
+# The studies are those the built sphflume registers (`sphflume study --list`: one file each under
+# src/studies/); their base scenes are under studies/. accuracy-cost gathers the runs of others, so
+# `make studies` runs it last.
+STUDIES  = $(shell $(SPHFLUME) study --list 2>/dev/null | cut -d' ' -f1)
 # FULL=1: every study in its full form (adds the finest resolutions; hours).
 FORM     = $(if $(FULL),--full,)
 
-.PHONY: all deps build demo test test-sanitize fuzz bench previews report studies clean help $(addprefix study-,$(STUDIES))
+.PHONY: all deps build demo test test-sanitize fuzz bench previews report studies clean help
 
 all: build
 
@@ -25,8 +24,8 @@ help:
 	@echo "make bench     throughput and effect costs; writes $(OUT)/bench/bench.json"
 	@echo "make previews  draw every study's base scene as built (sphflume preview) into $(OUT)/previews/"
 	@echo "make report    build $(OUT)/report/report.pdf (installs TeX on first use)"
-	@echo "make studies   run every study (standard forms; FULL=1: full forms, hours); make study-<name> runs one:"
-	@echo "               $(STUDIES)"
+	@echo "make studies   run every study (standard forms; FULL=1: full forms, hours); make study-<name> runs one"
+	@echo "               (the studies: $(SPHFLUME) study --list)"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -95,6 +94,7 @@ report: build
 	@$(MAKE) --no-print-directory previews
 	@mkdir -p $(OUT)/report
 	@$(SPHFLUME) claims --studies $(OUT)/studies --out $(OUT)/report/claims.tex >/dev/null
+	@$(SPHFLUME) study --sections $(OUT)/report/studies.tex
 	cd report && TEXINPUTS=.:../$(OUT)//: latexmk -pdf -interaction=nonstopmode -halt-on-error \
 	  -outdir=../$(OUT)/report report.tex >../$(OUT)/report/latexmk.log 2>&1 \
 	  || (tail -n 40 ../$(OUT)/report/latexmk.log; exit 1)
@@ -104,12 +104,12 @@ report: build
 # production resolution), one after the other (each runs its independent runs in parallel);
 # `make studies FULL=1` the full forms. study-accuracy-cost gathers the runs of validation,
 # smoothing-length and particle-count, so it comes last and runs them first when missing.
-studies:
-	@$(MAKE) --no-print-directory $(addprefix study-,$(STUDIES))
+studies: build
+	@for s in $(filter-out accuracy-cost,$(STUDIES)) accuracy-cost; do $(MAKE) --no-print-directory study-$$s || exit 1; done
 
 # A study's exit code 4 means it ran and some metric misses its tolerance: its verdict.json
 # says which; that is a result, not a failure of make.
-$(addprefix study-,$(STUDIES)): study-%: build
+study-%: build
 	@$(SPHFLUME) study $* --out $(OUT)/studies/$* --cache $(OUT)/cache/runs $(FORM); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
 
 ACCURACY_SOURCES = validation smoothing-length particle-count

@@ -33,10 +33,23 @@ std::string number_text(double v) {
   return s.str();
 }
 
+// A comparison's verdict from the words of its finding: the studies state each comparison with
+// the thesis as holding, not holding, or undecided (the gap within the reproducibility of the
+// measurement), or say that the form cannot judge it. Empty when the finding says none of these.
+std::string verdict_of_finding(const std::string& text) {
+  const auto says = [&](const char* words) { return text.find(words) != std::string::npos; };
+  if (says("cannot judge")) return "cannot judge";
+  if (says("do not decide") || says("not distinguished")) return "undecided";
+  if (says("does not hold")) return "does not hold";
+  if (says("holds")) return "holds";
+  return "";
+}
+
 // The claim's row from its study's verdict.
 Row row_of(const toml::table& claim, const std::string& studies_dir) {
   Row r{claim["thesis"].value_or(std::string()), claim["study"].value_or(std::string()), "", ""};
   const std::string contains = claim["metrics"].value_or(std::string()), finding = claim["finding"].value_or(std::string());
+  const bool judged_by_finding = claim["judge"].value_or(std::string()) == "finding";
   std::ifstream in(studies_dir + "/" + r.study + "/verdict.json");
   if (!in) {
     r.result = "the study has not run (make study-" + r.study + ")";
@@ -59,15 +72,22 @@ Row row_of(const toml::table& claim, const std::string& studies_dir) {
   std::ostringstream s;
   s << passed << " of " << matched << " metrics within tolerance";
   if (!worst.empty()) s << "; misses: " << worst;
+  std::string quoted;
   if (!finding.empty())
     for (const auto& f : v["findings"]) {
       const std::string text = f.get<std::string>();
       if (text.find(finding) == std::string::npos) continue;
+      quoted = text;
       s << ". " << (text.size() > 260 ? text.substr(0, 257) + "..." : text);
       break;
     }
   r.result = s.str();
-  r.verdict = matched == 0 ? "no metric" : passed == matched ? "meets" : "misses";
+  if (judged_by_finding) {
+    r.verdict = verdict_of_finding(quoted);
+    if (r.verdict.empty()) r.verdict = quoted.empty() ? "no finding" : "no verdict in the finding";
+  } else {
+    r.verdict = matched == 0 ? "no metric" : passed == matched ? "meets" : "misses";
+  }
   if (v.value("form", std::string("standard")) != "standard") r.verdict += " (" + v.value("form", std::string()) + " form)";
   return r;
 }
@@ -82,7 +102,8 @@ std::string tex_table(const std::vector<Row>& rows) {
        "\\midrule\\endhead\n";
   for (const Row& r : rows)
     t << studies::tex_escape(r.thesis) << " (\\texttt{" << studies::tex_escape(r.study) << "}) & "
-      << studies::tex_escape(r.result) << " & " << (r.verdict == "meets" ? "meets" : "\\textbf{" + studies::tex_escape(r.verdict) + "}")
+      << studies::tex_escape(r.result) << " & "
+      << (r.verdict == "meets" || r.verdict == "holds" ? r.verdict : "\\textbf{" + studies::tex_escape(r.verdict) + "}")
       << "\\\\\n";
   t << "\\bottomrule\n\\end{longtable}}\n";
   return t.str();

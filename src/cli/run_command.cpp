@@ -23,6 +23,28 @@
 namespace cli {
 
 namespace {
+// Why DIR cannot hold a run's outputs, or "": it must be (or become) a directory this process
+// can create files in.
+std::string output_directory_problem(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) return "exists and is not a directory";
+  fs::create_directories(dir, ec);
+  if (ec) return "cannot be created (" + ec.message() + ")";
+  const fs::path probe = fs::path(dir) / ".sphflume-write-probe";
+  {
+    std::ofstream out(probe);
+    out << "probe\n";
+    out.close();
+    if (!out) {
+      fs::remove(probe, ec);
+      return "is not writable";
+    }
+  }
+  fs::remove(probe, ec);
+  return "";
+}
+
 struct RunArgs {
   std::string scene, out, resume, beside;
   std::vector<std::string> sets;
@@ -156,6 +178,13 @@ Action add_run_command(CLI::App& app) {
       args->threads = hardware;
     }
     if (args->threads > 0) omp_set_num_threads(args->threads);
+    // The output directory is made and written to before anything is built or run: a run
+    // never finishes to find it cannot keep its results.
+    if (!args->check)
+      if (const std::string why = output_directory_problem(args->out); !why.empty()) {
+        std::cerr << "sphflume run: --out " << args->out << ": " << why << "\n";
+        return exit_bad_input;
+      }
     fl = load_flume(args->scene, args->sets, scene_text, [&](flume::FlumeSpec& s) {
       if (!args->frames) s.output.frame_interval_s = 0;
     });
@@ -204,8 +233,10 @@ Action add_run_command(CLI::App& app) {
     auto summary = io::summary_json(*fl, result, threads);
     if (result.interrupted) {
       summary["status"] = "interrupted";
-      summary["resume"] = "sphflume run --resume " + args->out;
+      if (result.while_settling) summary["interrupted_while_settling"] = true;
+      else summary["resume"] = "sphflume run --resume " + args->out;
     }
+    if (!result.health.ok && result.while_settling) summary["failed_while_settling"] = true;
     if (spec.wavemaker.type == flume::WavemakerSpec::Type::Piston && !spec.gauges.empty())
       summary["wave_heights"] = io::wave_heights_json(spec, writer.gauge_t, writer.gauge_eta);
     if (args->figures && !writer.gauge_t.empty() && !result.interrupted) {
@@ -221,7 +252,12 @@ Action add_run_command(CLI::App& app) {
     if (beside)
       summary["beside"] = {{"dir", args->beside}, {"label", beside->series.label}, {"summary", beside->summary}};
     io::write_text_atomically(args->out + "/summary.tex", io::summary_tex(summary));
-    io::write_text_atomically(args->out + "/summary.json", summary.dump(2) + "\n");
+    io::write_text_atomically(args->out + "/summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    if (result.interrupted && result.while_settling) {
+      std::cerr << "\nsphflume: interrupted while the water settled (" << fl->solver().time() << " of " << spec.settle_s
+                << " s): no checkpoint, there is no run to continue yet; run the scene again\n";
+      return exit_interrupted;
+    }
     if (result.interrupted) {
       std::cerr << "\nsphflume: interrupted at t = " << fl->solver().time() << " s (step " << fl->solver().steps()
                 << "); checkpoint written. Continue with: sphflume run --resume " << args->out << "\n";
@@ -230,9 +266,15 @@ Action add_run_command(CLI::App& app) {
     std::error_code ignored;
     std::filesystem::remove(writer.checkpoint_path(), ignored);  // the run is complete
     if (!result.health.ok) {
-      std::cerr << "sphflume: UNSTABLE (" << result.health.quantity << "): " << result.health.detail
-                << "; the last good state is in " << args->out << "/frames/last_good.vtu (t = "
-                << fl->solver().last_good_time() << " s)\n";
+      std::cerr << "sphflume: UNSTABLE (" << result.health.quantity << ")"
+                << (result.while_settling ? " while the water settled, before the run proper" : "") << ": "
+                << result.health.detail;
+      if (std::filesystem::exists(args->out + "/frames/last_good.vtu"))
+        std::cerr << "; the last good state is in " << args->out << "/frames/last_good.vtu (t = "
+                  << fl->solver().last_good_time() << " s)";
+      else
+        std::cerr << "; the initial state already failed, so there is no last good state";
+      std::cerr << "\n";
       return exit_unstable;
     }
     if (summary.contains("wave_heights"))

@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "io/outputs.hpp"
 #include "studies/study.hpp"
 
 namespace cli {
@@ -10,6 +12,7 @@ namespace cli {
 namespace {
 struct StudyArgs {
   std::string name, out, cache = "out/cache/runs";
+  std::string sections;
   bool quick = false, full = false, list = false, no_cache = false;
   int jobs = 2;
 };
@@ -28,11 +31,22 @@ Action add_study_command(CLI::App& app) {
   auto* nc = s->add_flag("--no-cache", a->no_cache, "Run every case, neither reading nor writing the run cache");
   s->add_option("--cache", a->cache, "Run cache directory: runs of this build already made by any study are read "
                                      "back, not run again (default out/cache/runs)")->excludes(nc);
-  s->add_flag("--list", a->list, "List the studies");
+  s->add_option("--sections", a->sections, "Write FILE: the report's LaTeX that inputs every registered study's "
+                                           "section.tex in report order (make report does), and exit");
+  s->add_flag("--list", a->list, "List the studies, one a line: name, then what it reproduces");
   return [a]() -> int {
     const auto& reg = studies::registry();
+    if (!a->sections.empty()) {
+      // The report is built from report/, so its LaTeX reaches the studies as ../out/studies.
+      io::write_text_atomically(a->sections, studies::report_sections_tex("../out/studies"));
+      return exit_ok;
+    }
     if (a->list || a->name.empty()) {
-      for (const auto& [name, fn] : reg) std::cout << name << "\n";
+      // One study a line: its name, then what it reproduces (the name is the first word).
+      std::size_t width = 0;
+      for (const auto& [name, study] : reg) width = std::max(width, name.size());
+      for (const auto& [name, study] : reg)
+        std::cout << name << std::string(width + 2 - name.size(), ' ') << study.summary << "\n";
       return a->list ? exit_ok : exit_bad_input;
     }
     const auto it = reg.find(a->name);
@@ -44,8 +58,7 @@ Action add_study_command(CLI::App& app) {
     std::filesystem::create_directories(out);
     const studies::SweepOptions sweep{a->jobs, a->no_cache ? "" : a->cache};
     const studies::Form form = a->quick ? studies::Form::quick : a->full ? studies::Form::full : studies::Form::standard;
-    const studies::Verdict v = studies::run_study(a->name, out, form, sweep);
-    return studies::write_verdict(out, v);
+    return studies::run_study(a->name, out, form, sweep);
   };
 }
 

@@ -51,7 +51,16 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
   if (!cur.settled) {
     cur.time_step.min_dt_s = std::numeric_limits<double>::infinity();
     if (sched.settle_s > 0) {
-      solver.settle(sched.settle_s, sched.settle_timescale_s);
+      solver.settle(sched.settle_s, sched.settle_timescale_s, stop);
+      res.while_settling = !solver.health().ok;
+      if (stop && *stop && solver.health().ok) {
+        // Stopped before the water settled: there is no run to continue yet, so no checkpoint.
+        res.interrupted = res.while_settling = true;
+        res.health = solver.health();
+        res.settle_steps = solver.steps();
+        res.wall_time_s = wall_s();
+        return res;
+      }
       if (solver.health().ok) flume.zero_gauges();
     }
     if (solver.health().ok) fire(solver.time());

@@ -56,7 +56,8 @@ class RunObserver {
 
 struct RunResult {
   sph::Health health;
-  bool interrupted = false;   // stopped on request, after a checkpoint
+  bool interrupted = false;   // stopped on request, after a checkpoint (none while settling)
+  bool while_settling = false;  // the stop or the failure came while the water settled
   double wall_time_s = 0;
   long steps = 0;
   long settle_steps = 0;

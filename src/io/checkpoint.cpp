@@ -1,5 +1,7 @@
 #include "io/checkpoint.hpp"
 
+#include <boost/crc.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +15,15 @@ namespace io {
 namespace {
 constexpr char magic[] = "SPHFLUME-CHECKPOINT-1\n";
 constexpr std::uint64_t cursor_magic = 0x5350484643555231ull;  // "SPHFCUR1"
+constexpr int format = 2;  // 2: the header and the state under a CRC-32
+
+// CRC-32 (Boost.CRC) of the header's text and the state: a damaged checkpoint is refused, not resumed.
+std::uint32_t checksum(const std::string& header, const std::string& payload) {
+  boost::crc_32_type crc;
+  crc.process_bytes(header.data(), header.size());
+  crc.process_bytes(payload.data(), payload.size());
+  return crc.checksum();
+}
 }  // namespace
 
 const char* solver_identity() { return SPHFLUME_SOLVER_IDENTITY; }
@@ -21,19 +32,24 @@ void write_checkpoint(const std::string& path, const nlohmann::json& header_in, 
                       const flume::RunCursor& cur, const RunWriter& writer) {
   using sph::binary::put;
   nlohmann::json header = header_in;
-  header["format"] = 1;
+  header["format"] = format;
   header["solver_identity"] = solver_identity();
+  std::ostringstream body;
+  fl.solver().save_state(body);
+  put(body, fl.gauge_zeros());
+  put(body, cursor_magic);
+  put(body, cur);
+  writer.save(body);
+  // Any bytes of a path or scene name survive: invalid UTF-8 is written as U+FFFD, not thrown on.
+  const std::string text = header.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), payload = body.str();
   const std::string tmp = path + ".part";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + tmp);
     out.write(magic, sizeof(magic) - 1);
-    put(out, header.dump());
-    fl.solver().save_state(out);
-    put(out, fl.gauge_zeros());
-    put(out, cursor_magic);
-    put(out, cur);
-    writer.save(out);
+    put(out, text);
+    put(out, checksum(text, payload));
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
     out.close();
     if (!out) throw std::runtime_error("cannot write " + tmp + " (disk full?)");
   }
@@ -48,19 +64,30 @@ Checkpoint read_checkpoint(const std::string& path) {
     throw std::runtime_error(path + ": not a sphflume checkpoint");
   Checkpoint c;
   std::string text;
+  std::uint32_t stored = 0;
   try {
     sph::binary::get(in, text, 1ull << 28);
+    sph::binary::get(in, stored);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": damaged checkpoint (" + e.what() + ")");
+  }
+  std::ostringstream rest;
+  rest << in.rdbuf();
+  c.payload = rest.str();
+  if (checksum(text, c.payload) != stored)
+    throw std::runtime_error(path + ": damaged checkpoint (its checksum does not match: the file was changed or cut "
+                             "short after it was written, or it is of an older format); rerun the scene");
+  try {
     c.header = nlohmann::json::parse(text);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": damaged checkpoint header (" + e.what() + ")");
   }
-  if (c.header.value("format", 0) != 1) throw std::runtime_error(path + ": checkpoint format not supported");
+  if (c.header.value("format", 0) != format)
+    throw std::runtime_error(path + ": checkpoint format " + std::to_string(c.header.value("format", 0)) +
+                             " is not this build's (" + std::to_string(format) + "); rerun the scene");
   if (c.header.value("solver_identity", "") != std::string(solver_identity()))
     throw std::runtime_error(path + ": written by another build of the solver (sources, compiler or flags "
                              "differ), so the continuation would not be the same arithmetic; rerun the scene");
-  std::ostringstream rest;
-  rest << in.rdbuf();
-  c.payload = rest.str();
   return c;
 }
 

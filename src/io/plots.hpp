@@ -1,5 +1,5 @@
-// Figures drawn with gnuplot through gnuplot-iostream; each is written as PNG (to look at)
-// and PDF (for the report).
+// The figures of a run and of the theory commands, declared on the plotting layer
+// (io/figure.hpp); each is written as PNG (to look at) and PDF (for the report).
 #pragma once
 #include <limits>
 #include <string>
@@ -9,10 +9,6 @@
 #include "flume/flume.hpp"
 
 namespace io {
-
-// gnuplot commands that open a figure file <stem>.<ext> ("png": pngcairo at width x height
-// pixels; "pdf": pdfcairo at the same aspect, 150 pixels to the inch).
-std::string figure_output(const std::string& stem, const std::string& ext, int width_px, int height_px);
 
 // Linear-theory elevation at a gauge (Airy wave of Biesel height for the piston's stroke,
 // eta = H/2 cos(k x - omega t), switched on by the paddle's ramp delayed by x / c_g).

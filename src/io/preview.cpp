@@ -10,7 +10,7 @@
 #include <tuple>
 #include <vector>
 
-#include "io/plots.hpp"
+#include "io/figure.hpp"
 #include "sph/kernels.hpp"
 #include "waves/dispersion.hpp"
 

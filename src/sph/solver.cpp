@@ -32,23 +32,19 @@ Solver::Solver(PhysicsConfig config, FluidParticles fluid, WallParticles walls, 
   const double support = kernel_support_ratio(c.kernel) * c.smoothing_length_m;
   if (!(c.neighbour_skin_ratio >= 0 && c.neighbour_skin_ratio <= 1))
     throw std::invalid_argument("Solver: neighbour_skin_ratio must be in [0, 1]");
-  if (const auto& dw = c.effect<DummyParticleWalls>()) {
-    if (!(walls_.mass > 0)) throw std::invalid_argument("Solver: dummy-particle walls need the wall particles' mass");
-    for (auto* v : {&walls_.p, &walls_.rho, &walls_.p_over_rho2, &walls_.c}) v->assign(walls_.size(), 0.0);
-    if (dw->no_slip) {
-      walls_.vx_visc.assign(walls_.size(), 0.0);
-      walls_.vy_visc.assign(walls_.size(), 0.0);
-    }
-  }
+  if (c.has<DummyParticleWalls>() && !(walls_.mass > 0))
+    throw std::invalid_argument("Solver: dummy-particle walls need the wall particles' mass");
+  // The listed effects' own particle arrays (effects/state.hpp), zero where the builder left
+  // them unsized (an initial internal energy it set is kept).
+  for_each_state_field(c.effects, fluid_, walls_, [](const auto& field) {
+    if (field.values->size() != field.size) field.values->assign(field.size, 0.0);
+  });
   double wall_range = 0;
   if (uses_wall_lists())
     wall_range = std::max(c.has<LennardJonesWall>() ? c.effect<LennardJonesWall>()->r0 : 0.0,
                           c.has<DummyParticleWalls>() ? support : 0.0);
   neighbours_ = Neighbours(c.domain, support, c.neighbour_skin_ratio * support, wall_range, c.has<DummyParticleWalls>());
   if (uses_wall_lists()) move_walls(0.0);
-  const bool energy = c.has<EnergyEquation>();
-  if (energy && fluid_.e.size() != fluid_.size()) fluid_.e.assign(fluid_.size(), 0.0);
-  if (energy) fluid_.de.assign(fluid_.size(), 0.0);
   update_neighbours(true);
   compute_rates(fluid_.vx, fluid_.vy, fluid_.rho);
   check_health();  // the initial state too: a fault planted in it is reported at step 0
@@ -123,12 +119,12 @@ void Solver::apply_step_effects(double dt) {
   }
 }
 
-const Health& Solver::settle(double duration_s, double timescale_s) {
+const Health& Solver::settle(double duration_s, double timescale_s, const volatile std::sig_atomic_t* stop) {
   if (!(duration_s > 0)) return health_;
   const bool moved = walls_move_;
   walls_move_ = false;  // walls stay at their t = 0 position
   damping_timescale_s_ = timescale_s;
-  while (health_.ok && time_ < duration_s * (1 - 1e-12)) step(duration_s - time_);
+  while (health_.ok && time_ < duration_s * (1 - 1e-12) && !(stop && *stop)) step(duration_s - time_);
   damping_timescale_s_ = 0;
   walls_move_ = moved;
   settle_steps_ = steps_;

@@ -8,6 +8,7 @@
 //   solver_state.cpp checkpoints (save_state / load_state)
 //   neighbours.*     grids and Verlet lists; health.* the health check; particles.* the container
 #pragma once
+#include <csignal>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -38,7 +39,9 @@ class Solver {
   // fluid velocities relaxed by exp(-dt / timescale_s) each step, so the lattice finds the
   // discrete equilibrium that the kernel deficiency at walls and surface implies. The
   // clock and step count are then reset to zero; rates and state stay as they are.
-  const Health& settle(double duration_s, double timescale_s);
+  // stop: polled after every step; non-zero ends the settling early (the state is then not a
+  // settled one: the caller discards it).
+  const Health& settle(double duration_s, double timescale_s, const volatile std::sig_atomic_t* stop = nullptr);
 
   double time() const { return time_; }
   long steps() const { return steps_; }

@@ -10,20 +10,19 @@
 namespace sph {
 
 namespace {
-constexpr std::uint64_t state_magic = 0x5350484653544132ull;  // "SPHFSTA2"
-}
+constexpr std::uint64_t state_magic = 0x5350484653544133ull;  // "SPHFSTA3"
+}  // namespace
 
 void Solver::save_state(std::ostream& out) const {
   using binary::put;
   put(out, state_magic);
   const auto& f = fluid_;
-  for (const auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.rho, &f.e, &f.ax, &f.ay, &f.drho, &f.de, &f.p, &f.p_over_rho2, &f.c})
-    put(out, *v);
+  for (const auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.rho, &f.ax, &f.ay, &f.drho, &f.p, &f.p_over_rho2, &f.c}) put(out, *v);
   put(out, f.id);
   const auto& w = walls_;
-  for (const auto* v : {&w.x0, &w.y0, &w.x, &w.y, &w.vx, &w.vy, &w.p, &w.rho, &w.p_over_rho2, &w.c, &w.vx_visc, &w.vy_visc})
-    put(out, *v);
+  for (const auto* v : {&w.x0, &w.y0, &w.x, &w.y, &w.vx, &w.vy}) put(out, *v);
   put(out, w.body);
+  for_each_state_field(config_.effects, f, w, [&](const auto& field) { put(out, *field.values); });
   neighbours_.save(out);
   for (const auto* v : {&mu_max_, &body_ax_, &body_ay_}) put(out, *v);
   put(out, body_state_);
@@ -41,21 +40,13 @@ void Solver::load_state(std::istream& in) {
   auto& f = fluid_;
   const std::size_t n = f.size(), nw = walls_.size();
   auto fixed = [&](auto& v, std::size_t expect, const char* what) { binary::get_exactly(in, v, expect, what); };
-  const std::size_t ne = config_.has<EnergyEquation>() ? n : 0;
-  for (auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.rho}) fixed(*v, n, "fluid particles");
-  for (auto* v : {&f.e}) fixed(*v, ne, "energy fields");
-  for (auto* v : {&f.ax, &f.ay, &f.drho}) fixed(*v, n, "fluid particles");
-  for (auto* v : {&f.de}) fixed(*v, ne, "energy fields");
-  for (auto* v : {&f.p, &f.p_over_rho2, &f.c}) fixed(*v, n, "fluid particles");
+  for (auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.rho, &f.ax, &f.ay, &f.drho, &f.p, &f.p_over_rho2, &f.c})
+    fixed(*v, n, "fluid particles");
   fixed(f.id, n, "fluid particles");
   auto& w = walls_;
   for (auto* v : {&w.x0, &w.y0, &w.x, &w.y, &w.vx, &w.vy}) fixed(*v, nw, "wall particles");
-  const auto& dummy = config_.effect<DummyParticleWalls>();
-  const std::size_t nd = dummy ? nw : 0;
-  for (auto* v : {&w.p, &w.rho, &w.p_over_rho2, &w.c}) fixed(*v, nd, "wall pressures");
-  const std::size_t nv = dummy && dummy->no_slip ? nw : 0;
-  for (auto* v : {&w.vx_visc, &w.vy_visc}) fixed(*v, nv, "wall velocities");
   fixed(w.body, nw, "wall particles");
+  for_each_state_field(config_.effects, f, w, [&](const auto& field) { fixed(*field.values, field.size, field.what); });
   neighbours_.load(in, n, nw);
   fixed(mu_max_, n, "fluid particles");
   fixed(body_ax_, motions_.size(), "wall bodies");

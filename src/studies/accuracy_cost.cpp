@@ -4,18 +4,14 @@
 // the run (log-log; two runs at a time on 2 cores, the last of a sweep on both once alone), the thesis's choices
 // marked, the cheapest run within 5 % and within 10 % labelled. It runs nothing itself:
 // `make study-accuracy-cost` runs the three studies first when their results are missing.
-#include <gnuplot-iostream.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
-#include "io/outputs.hpp"
-#include "io/plots.hpp"
 #include "studies/study.hpp"
 #include "studies/wave_validation.hpp"
 
@@ -37,10 +33,8 @@ std::string describe(const RunRecord& r) {
   return s.str();
 }
 
-}  // namespace
-
-Verdict run_accuracy_cost(const std::string& dir, Form form, const SweepOptions& /*sweep*/) {
-  const std::filesystem::path studies_dir = std::filesystem::path(dir).parent_path();
+void run(const StudyContext& ctx, StudyOutput& out) {
+  const std::filesystem::path studies_dir = std::filesystem::path(ctx.dir).parent_path();
   std::vector<RunRecord> runs;
   for (const auto& s : sources) {
     const auto p = studies_dir / s / "runs.json";
@@ -77,78 +71,70 @@ Verdict run_accuracy_cost(const std::string& dir, Form form, const SweepOptions&
     return nullptr;
   };
 
-  Verdict v;
-  v.study = "accuracy-cost";
-  v.form = form;
-  io::AtomicTextFile csv(dir + "/accuracy_cost.csv");
-  csv.out() << "study,label,preset,rows,columns,h_over_dx,particles,particle_steps,wall_time_s,stable,H1_over_biesel_L,"
+  Verdict& v = out.verdict;
+  std::ostream& csv = out.file("accuracy_cost.csv");
+  csv << "study,label,preset,rows,columns,h_over_dx,particles,particle_steps,wall_time_s,stable,H1_over_biesel_L,"
                "error_vs_biesel_percent,error_vs_finest_modern_percent,nrms_L,thesis_choice\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& r = runs[k];
-    csv.out() << r.study << ",\"" << r.label << "\"," << r.preset << "," << r.rows << "," << r.columns << "," << r.h_over_dx
+    csv << r.study << ",\"" << r.label << "\"," << r.preset << "," << r.rows << "," << r.columns << "," << r.h_over_dx
               << "," << r.particles << "," << r.particle_steps << "," << r.wall_time_s << "," << (r.stable ? 1 : 0) << ","
               << r.H1_over_biesel_L << "," << 100 * err_biesel[k] << "," << 100 * err_finest[k] << "," << r.nrms_L << ","
               << (thesis_choice(r) ? 1 : 0) << "\n";
   }
-  csv.commit();
 
-  struct Panel { std::string ylabel; const std::vector<double>* err; };
+  // The figure: one panel per error measure, the cheapest runs within 5 % and 10 % labelled.
   std::ostringstream finest_name;
   if (finest) finest_name << describe(*finest);
-  const std::vector<Panel> panels{{"|H_1 / H_{Biesel} - 1| at L [%]", &err_biesel},
-                                  {"|H_1 / H_1(" + finest_name.str() + ") - 1| at L [%]", &err_finest}};
-  for (const char* ext : {"png", "pdf"}) {
-    Gnuplot gp;
-    gp << io::figure_output(dir + "/accuracy_cost", ext, 1300, 1200);
-    gp << "set multiplot layout 2,1 title 'What accuracy costs: thesis case 2, first-harmonic height error at L against "
-          "wall time (two runs at a time on 2 cores; the last run of a sweep takes both once alone)'\n"
-       << "set logscale xy\nset grid\nset key outside right\nset yrange [0.1:100]\nset xrange [10:3000]\n";
-    for (std::size_t pi = 0; pi < panels.size(); ++pi) {
-      const auto& err = *panels[pi].err;
-      gp << "unset label\nset title '" << (pi == 0 ? "against linear theory (Biesel)" : "against the finest modern-preset run")
-         << "'\nset ylabel '" << panels[pi].ylabel << "'\n";
-      if (pi + 1 == panels.size()) gp << "set xlabel 'wall time of the run [s]'\n";
-      int label = 1;
-      const RunRecord* within5 = cheapest_within(err, 0.05);
-      for (double tol : {0.05, 0.10})
-        if (const RunRecord* r = cheapest_within(err, tol)) {
-          if (tol > 0.05 && r == within5) continue;  // one label when the same run meets both
-          const std::size_t k = static_cast<std::size_t>(r - &runs[0]);
-          gp << "set label " << label << " 'cheapest within " << (tol <= 0.05 && r == cheapest_within(err, 0.10) ? "5 % (and 10 %)" : std::to_string(std::lround(100 * tol)) + " %") << ": " << describe(*r)
-             << "' at first " << r->wall_time_s << ", first " << std::max(0.1, 100 * err[k]) << " offset 1.5,"
-             << (label == 1 ? "1.2" : "-1.2") << " font ',10'\n";
-          ++label;
-        }
-      gp << "plot 5 with lines dt 2 lc rgb '#2a9d40' title '5 %', 10 with lines dt 2 lc rgb '#a07010' title '10 %'";
-      struct Series { std::string title, colour; int pt; std::function<bool(const RunRecord&)> in; };
-      const std::vector<Series> series{
-          {"thesis preset, particle count", "#1f5fbf", 7, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "particle-count"; }},
-          {"thesis preset, smoothing length", "#6fa0ff", 5, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "smoothing-length"; }},
-          {"thesis preset, validation", "#404040", 13, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "validation"; }},
-          {"modern preset", "#d04010", 9, [](const RunRecord& r) { return r.preset == "modern"; }},
-      };
-      std::vector<std::vector<std::pair<double, double>>> data;
-      for (const auto& s : series) {
-        std::vector<std::pair<double, double>> pts;
-        for (std::size_t k = 0; k < runs.size(); ++k)
-          if (runs[k].stable && std::isfinite(err[k]) && s.in(runs[k]))
-            pts.emplace_back(runs[k].wall_time_s, std::max(0.1, 100 * err[k]));
-        if (pts.empty()) continue;
-        gp << ", '-' with points pt " << s.pt << " ps 1.6 lc rgb '" << s.colour << "' title '" << s.title << "'";
-        data.push_back(pts);
+  const std::vector<std::pair<std::string, const std::vector<double>*>> measures{
+      {"|H_1 / H_{Biesel} - 1| at L [%]", &err_biesel}, {"|H_1 / H_1(" + finest_name.str() + ") - 1| at L [%]", &err_finest}};
+  struct Family { std::string title, colour; int pt; std::function<bool(const RunRecord&)> in; };
+  const std::vector<Family> families{
+      {"thesis preset, particle count", "#1f5fbf", 7, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "particle-count"; }},
+      {"thesis preset, smoothing length", "#6fa0ff", 5, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "smoothing-length"; }},
+      {"thesis preset, validation", "#404040", 13, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "validation"; }},
+      {"modern preset", "#d04010", 9, [](const RunRecord& r) { return r.preset == "modern"; }},
+  };
+  io::Figure fig{"accuracy_cost", 1300, 1200,
+                 "What accuracy costs: thesis case 2, first-harmonic height error at L against wall time (two runs at a "
+                 "time on 2 cores; the last run of a sweep takes both once alone)",
+                 {"set logscale xy", "set key outside right", "set yrange [0.1:100]", "set xrange [10:3000]"}};
+  fig.caption = "Error against wall time; circled: the thesis's choices.";
+  fig.report_width = 0.9;
+  for (std::size_t pi = 0; pi < measures.size(); ++pi) {
+    const auto& err = *measures[pi].second;
+    io::Panel p{pi == 0 ? "against linear theory (Biesel)" : "against the finest modern-preset run",
+                pi + 1 == measures.size() ? "wall time of the run [s]" : "", measures[pi].first};
+    const RunRecord* within5 = cheapest_within(err, 0.05);
+    int label = 1;
+    for (double tol : {0.05, 0.10})
+      if (const RunRecord* r = cheapest_within(err, tol)) {
+        if (tol > 0.05 && r == within5) continue;  // one label when the same run meets both
+        const std::size_t k = static_cast<std::size_t>(r - &runs[0]);
+        std::ostringstream l;
+        l << "set label " << label << " "
+          << io::gnuplot_quoted("cheapest within " +
+                                (tol <= 0.05 && r == cheapest_within(err, 0.10) ? std::string("5 % (and 10 %)")
+                                                                                : std::to_string(std::lround(100 * tol)) + " %") +
+                                ": " + describe(*r))
+          << " at first " << r->wall_time_s << ", first " << std::max(0.1, 100 * err[k]) << " offset 1.5,"
+          << (label == 1 ? "1.2" : "-1.2") << " font ',10'";
+        p.settings.push_back(l.str());
+        ++label;
       }
-      std::vector<std::pair<double, double>> marks;
+    p.curves = {"5 with lines dt 2 lc rgb '#2a9d40' title '5 %'", "10 with lines dt 2 lc rgb '#a07010' title '10 %'"};
+    for (const auto& f : families) {
+      io::Series pts{f.title, "points pt " + std::to_string(f.pt) + " ps 1.6 lc rgb '" + f.colour + "'"};
       for (std::size_t k = 0; k < runs.size(); ++k)
-        if (runs[k].stable && std::isfinite(err[k]) && thesis_choice(runs[k]))
-          marks.emplace_back(runs[k].wall_time_s, std::max(0.1, 100 * err[k]));
-      if (!marks.empty()) {
-        gp << ", '-' with points pt 6 ps 3 lw 2 lc rgb '#000000' title 'the thesis choices'";
-        data.push_back(marks);
-      }
-      gp << "\n";
-      for (const auto& d : data) gp.send1d(d);
+        if (runs[k].stable && std::isfinite(err[k]) && f.in(runs[k])) pts.add(runs[k].wall_time_s, std::max(0.1, 100 * err[k]));
+      if (!pts.rows.empty()) p.series.push_back(pts);
     }
-    gp << "unset multiplot\nset output\n";
+    io::Series marks{"the thesis choices", "points pt 6 ps 3 lw 2 lc rgb '#000000'"};
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (runs[k].stable && std::isfinite(err[k]) && thesis_choice(runs[k]))
+        marks.add(runs[k].wall_time_s, std::max(0.1, 100 * err[k]));
+    if (!marks.rows.empty()) p.series.push_back(marks);
+    fig.panels.push_back(p);
   }
 
   for (std::size_t m = 0; m < 2; ++m) {
@@ -182,18 +168,17 @@ Verdict run_accuracy_cost(const std::string& dir, Form form, const SweepOptions&
       v.findings.push_back(f.str());
     }
 
-  std::ostringstream tex;
-  tex.precision(3);
-  tex << "% generated by sphflume study accuracy-cost; do not edit\n\\clearpage\n\\section{Accuracy against cost}\n"
-         "\\label{sec:accuracy-cost}\nEvery thesis-case-2 run of Sections~\\ref{sec:validation}, \\ref{sec:smoothing-length} "
+  out.section_title = "Accuracy against cost";
+  std::ostream& tex = out.section();
+  tex << "Every thesis-case-2 run of Sections~\\ref{sec:validation}, \\ref{sec:smoothing-length} "
          "and \\ref{sec:particle-count}: the first-harmonic height error at $L$ against the wall time of the run (two "
          "runs at a time on two cores, one thread each; the last run of a sweep takes both cores once it is alone, so "
          "its wall time understates its one-core cost, by about 20~\\% for the longest runs (case 2 modern at 15 per depth, thesis 750 x 15); a run served by the "
          "run cache shows its original run's time). Case 2 is a strongly nonlinear wave (Ursell number 107): Biesel's linear height is not its exact "
          "reference, so the error is also given against the finest modern-preset run (the self-convergence error, "
-         "what resolution and scheme cost).\n\\begin{figure}[htbp]\\centering\\includegraphics[width=0.9\\textwidth]{studies/accuracy-cost/"
-         "accuracy_cost.pdf}\\caption{Error against wall time; circled: the thesis's choices.}\\end{figure}\n"
-      << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrrr}\\toprule\n"
+         "what resolution and scheme cost).\n";
+  out.figure(std::move(fig));
+  tex      << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrrr}\\toprule\n"
          "run & study & particles & particle-steps & wall [s] & err.\\ Biesel [\\%] & err.\\ finest [\\%] & NRMS $L$\\\\\\midrule\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& r = runs[k];
@@ -209,9 +194,12 @@ Verdict run_accuracy_cost(const std::string& dir, Form form, const SweepOptions&
     }
     tex << "\\\\\n";
   }
-  tex << "\\bottomrule\\end{tabular}\\caption{Every run, cheapest first.}\\end{table}\n" << findings_tex(v.findings);
-  io::write_text_atomically(dir + "/section.tex", tex.str());
-  return v;
+  tex << "\\bottomrule\\end{tabular}\\caption{Every run, cheapest first.}\\end{table}\n";
 }
+
+const bool registered = register_study(
+    {"accuracy-cost", "what accuracy costs in time: every case-2 run's height error against its wall time (runs nothing)", run, 42});
+
+}  // namespace
 
 }  // namespace studies

@@ -6,16 +6,12 @@
 //                        H/h1 = 0.1 (linear theory's range) and 0.3 (above it);
 //   breakwater-velocity: particles coloured by speed with velocity vectors near the crest at four
 //                        phases of the last period, and the same frames as VTU.
-#include <gnuplot-iostream.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "flume/flume.hpp"
-#include "io/outputs.hpp"
 #include "io/plots.hpp"
 #include "io/vtu_writer.hpp"
 #include "studies/breakwater.hpp"
@@ -45,9 +41,8 @@ struct GaugeHarmonics {
   double mean;
 };
 
-}  // namespace
-
-Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOptions& sweep) {
+void run_surface(const StudyContext& ctx, StudyOutput& out) {
+  const Form form = ctx.form;
   std::vector<SurfaceRun> runs;
   if (form == Form::quick) runs = {{"H/h1 = 0.1", &coarse_resolution, linear_h_over_h1}};
   else {
@@ -58,17 +53,15 @@ Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOpt
   }
   std::vector<Case> cases;
   for (const auto& r : runs) cases.push_back(regular_case(crest, *r.res, order, r.h_over_h1 * crest.crest_depth_m()));
-  const auto res = run_sweep("studies/breakwater/base.toml", cases, sweep);
+  const auto res = run_sweep("studies/breakwater/base.toml", cases, ctx.sweep);
 
-  Verdict v;
-  v.study = "breakwater-surface";
-  v.form = form;
+  Verdict& v = out.verdict;
   const double T = multisine_repeat_s / order;
   const auto w = waves::dispersion(breakwater_depth_m, T);
   std::vector<SpectralPoint> sep;
   std::vector<std::vector<GaugeHarmonics>> harm(res.size());
-  io::AtomicTextFile hcsv(dir + "/harmonics.csv");
-  hcsv.out() << "run,resolution,gauge,x_m,mean_m,a1_m,a2_m,a3_m,a4_m,a1_over_incident,a2_over_a1,a3_over_a1,a4_over_a1\n";
+  std::ostream& hcsv = out.file("harmonics.csv");
+  hcsv << "run,resolution,gauge,x_m,mean_m,a1_m,a2_m,a3_m,a4_m,a1_over_incident,a2_over_a1,a3_over_a1,a4_over_a1\n";
   for (std::size_t k = 0; k < res.size(); ++k) {
     const auto& r = res[k];
     v.particle_steps += r.particle_steps;
@@ -78,13 +71,12 @@ Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOpt
       const auto h = waves::harmonic_analysis(r.t, r.eta[gi], T, regular_window_from_s, r.t.back() + 1e-9, harmonics);
       harm[k].push_back({r.spec.gauges[gi].name, r.spec.gauges[gi].x_m, h.amplitude, h.phase[0], h.mean});
       const auto& g = harm[k].back();
-      hcsv.out() << '"' << runs[k].label << "\",\"" << runs[k].res->label << "\"," << g.gauge << "," << g.x_m << ","
+      hcsv << '"' << runs[k].label << "\",\"" << runs[k].res->label << "\"," << g.gauge << "," << g.x_m << ","
                  << g.mean << "," << g.a[0] << "," << g.a[1] << "," << g.a[2] << "," << g.a[3] << ","
                  << g.a[0] / sep[k].incident_m << "," << g.a[1] / g.a[0] << "," << g.a[2] / g.a[0] << ","
                  << g.a[3] / g.a[0] << "\n";
     }
   }
-  hcsv.commit();
 
   // Metrics: the runs in linear theory's range.
   for (std::size_t k = 0; k < res.size(); ++k) {
@@ -131,127 +123,94 @@ Verdict run_breakwater_surface(const std::string& dir, Form form, const SweepOpt
   }
 
   // Fig. 15: the last three periods at s3, crest and t1; linear theory's transmitted wave at t1.
-  {
-    io::AtomicTextFile csv(dir + "/surface.csv");
-    csv.out() << "run,resolution,t_s,eta_s3_m,eta_crest_m,eta_t1_m,eta_t1_linear_transmitted_m\n";
-    for (const char* ext : {"png", "pdf"}) {
-      Gnuplot gp;
-      gp << io::figure_output(dir + "/surface", ext, 1100, 1000);
-      std::ostringstream title;
-      title.precision(3);
-      title << "Free surface in front of, over and behind the crest d/h = 0.5, B/h = 1, T = " << T << " s (thesis Fig. 15)";
-      gp << "set multiplot layout 3,1 title '" << title.str() << "'\nset grid\nset key outside right top\n"
-         << "set ylabel '{/Symbol h} [m]'\n";
-      const std::vector<std::pair<std::string, std::string>> panels{
-          {"s3", "in front (s3, x = 1.5 m)"}, {"crest", "over the crest (x = 2.3 m)"}, {"t1", "behind (t1, x = 3.1 m)"}};
-      for (std::size_t pi = 0; pi < panels.size(); ++pi) {
-        if (pi + 1 == panels.size()) gp << "set xlabel 't [s]'\n";
-        gp << "set title '" << panels[pi].second << "'\nplot ";
-        std::vector<std::vector<std::pair<double, double>>> data;
-        bool first = true;
-        for (std::size_t k = 0; k < res.size(); ++k) {
-          if (!res[k].run.health.ok) continue;
-          std::size_t gi = 0;
-          for (std::size_t q = 0; q < res[k].spec.gauges.size(); ++q)
-            if (res[k].spec.gauges[q].name == panels[pi].first) gi = q;
-          std::vector<std::pair<double, double>> d;
-          for (std::size_t i = 0; i < res[k].t.size(); ++i)
-            if (res[k].t[i] >= res[k].t.back() - 3 * T) d.emplace_back(res[k].t[i], res[k].eta[gi][i]);
-          gp << (first ? "" : ", ") << "'-' with lines lw 1.5 lc " << k + 1 << " title 'SPH, " << runs[k].label << ", "
-             << runs[k].res->label << "'";
-          first = false;
-          data.push_back(d);
-          // Linear theory's transmitted wave: amplitude Kt a_I (a_I this run's incident amplitude),
-          // the phase of the run's own first harmonic at t1.
-          if (panels[pi].first == "t1" && sep[k].ok && k == 0) {
-            const GaugeHarmonics* lee = nullptr;
-            for (const auto& g : harm[k]) if (g.gauge == "t1") lee = &g;
-            if (lee) {
-              std::vector<std::pair<double, double>> lin;
-              for (const auto& [t, e] : d)
-                lin.emplace_back(t, lee->mean + sep[k].Kt_theory * sep[k].incident_m * std::cos(w.omega * t - lee->phase1));
-              gp << ", '-' with lines lw 2 dt 2 lc rgb 'black' title 'linear transmitted wave, K_t a_I (" << runs[k].label
-                 << ")'";
-              data.push_back(lin);
-            }
-          }
-        }
-        if (data.empty()) { gp << "NaN notitle"; }
-        gp << "\n";
-        for (const auto& d : data) gp.send1d(d);
-      }
-      gp << "unset multiplot\n";
-    }
+  std::ostringstream title;
+  title.precision(3);
+  title << "Free surface in front of, over and behind the crest d/h = 0.5, B/h = 1, T = " << T << " s (thesis Fig. 15)";
+  io::Figure surface{"surface", 1100, 1000, title.str(), {"set key outside right top"}};
+  surface.caption = "Thesis Fig.~15: elevation in front of, over and behind the crest; dashed, linear theory's transmitted wave.";
+  surface.report_width = 0.9;
+  const std::vector<std::pair<std::string, std::string>> panels{
+      {"s3", "in front (s3, x = 1.5 m)"}, {"crest", "over the crest (x = 2.3 m)"}, {"t1", "behind (t1, x = 3.1 m)"}};
+  for (std::size_t pi = 0; pi < panels.size(); ++pi) {
+    io::Panel panel{panels[pi].second, pi + 1 == panels.size() ? "t [s]" : "", "{/Symbol h} [m]"};
     for (std::size_t k = 0; k < res.size(); ++k) {
-      if (!res[k].run.health.ok || harm[k].size() < 3) continue;
-      const GaugeHarmonics* lee = nullptr;
-      for (const auto& g : harm[k]) if (g.gauge == "t1") lee = &g;
-      for (std::size_t i = 0; i < res[k].t.size(); ++i) {
-        const double t = res[k].t[i];
-        if (t < res[k].t.back() - 3 * T) continue;
-        csv.out() << '"' << runs[k].label << "\",\"" << runs[k].res->label << "\"," << t << "," << res[k].eta[2][i] << ","
-                  << res[k].eta[3][i] << "," << res[k].eta[4][i] << ","
-                  << (lee && sep[k].ok ? lee->mean + sep[k].Kt_theory * sep[k].incident_m * std::cos(w.omega * t - lee->phase1)
-                                       : NAN)
-                  << "\n";
+      if (!res[k].run.health.ok) continue;
+      std::size_t gi = 0;
+      for (std::size_t q = 0; q < res[k].spec.gauges.size(); ++q)
+        if (res[k].spec.gauges[q].name == panels[pi].first) gi = q;
+      io::Series sph{"SPH, " + runs[k].label + ", " + runs[k].res->label, "lines lw 1.5 lc rgb '" + std::string(io::house_colour(k)) + "'"};
+      for (std::size_t i = 0; i < res[k].t.size(); ++i)
+        if (res[k].t[i] >= res[k].t.back() - 3 * T) sph.add(res[k].t[i], res[k].eta[gi][i]);
+      panel.series.push_back(sph);
+      // Linear theory's transmitted wave: amplitude Kt a_I (a_I this run's incident amplitude),
+      // the phase of the run's own first harmonic at t1.
+      if (panels[pi].first == "t1" && sep[k].ok && k == 0) {
+        const GaugeHarmonics* lee = nullptr;
+        for (const auto& g : harm[k]) if (g.gauge == "t1") lee = &g;
+        if (lee) {
+          io::Series lin{"linear transmitted wave, K_t a_I (" + runs[k].label + ")", "lines lw 2 dt 2 lc rgb 'black'"};
+          for (const auto& row : sph.rows)
+            lin.add(row[0], lee->mean + sep[k].Kt_theory * sep[k].incident_m * std::cos(w.omega * row[0] - lee->phase1));
+          panel.series.push_back(lin);
+        }
       }
     }
-    csv.commit();
+    surface.panels.push_back(panel);
+  }
+  std::ostream& csv = out.file("surface.csv");
+  csv << "run,resolution,t_s,eta_s3_m,eta_crest_m,eta_t1_m,eta_t1_linear_transmitted_m\n";
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    if (!res[k].run.health.ok || harm[k].size() < 3) continue;
+    const GaugeHarmonics* lee = nullptr;
+    for (const auto& g : harm[k]) if (g.gauge == "t1") lee = &g;
+    for (std::size_t i = 0; i < res[k].t.size(); ++i) {
+      const double t = res[k].t[i];
+      if (t < res[k].t.back() - 3 * T) continue;
+      csv << '"' << runs[k].label << "\",\"" << runs[k].res->label << "\"," << t << "," << res[k].eta[2][i] << ","
+          << res[k].eta[3][i] << "," << res[k].eta[4][i] << ","
+          << (lee && sep[k].ok ? lee->mean + sep[k].Kt_theory * sep[k].incident_m * std::cos(w.omega * t - lee->phase1) : NAN)
+          << "\n";
+    }
   }
   // The harmonics along the flume, relative to the incident amplitude.
-  for (const char* ext : {"png", "pdf"}) {
-    Gnuplot gp;
-    gp << io::figure_output(dir + "/harmonics", ext, 1100, 650);
-    gp << "set title 'Harmonic amplitudes a_n along the flume over the incident a_I (grey: the crest)'\n"
-          "set xlabel 'x [m]'\nset ylabel 'a_n / a_I'\nset logscale y\nset yrange [0.003:2]\nset grid\nset key outside right\n"
-          "set style rect fc rgb '#dddddd' fs solid 0.5 noborder\nset object 1 rect from 2.1, graph 0 to 2.5, graph 1\nplot ";
-    std::vector<std::vector<std::pair<double, double>>> data;
-    bool first = true;
-    const int pts[] = {7, 5, 9, 11};
-    for (std::size_t k = 0; k < res.size(); ++k) {
-      if (harm[k].empty() || !sep[k].ok) continue;
-      for (int n = 0; n < harmonics; ++n) {
-        std::vector<std::pair<double, double>> d;
-        for (const auto& g : harm[k]) d.emplace_back(g.x_m, g.a[n] / sep[k].incident_m);
-        gp << (first ? "" : ", ") << "'-' with linespoints pt " << pts[n] << " lc " << k + 1 << " title 'n = " << n + 1 << ", "
-           << runs[k].label << ", " << runs[k].res->label << "'";
-        first = false;
-        data.push_back(d);
-      }
+  io::Panel along{"Harmonic amplitudes a_n along the flume over the incident a_I (grey: the crest)", "x [m]", "a_n / a_I",
+                  {"set logscale y", "set yrange [0.003:2]", "set key outside right",
+                   "set style rect fc rgb '#dddddd' fs solid 0.5 noborder",
+                   "set object 1 rect from 2.1, graph 0 to 2.5, graph 1"}};
+  const int point_types[] = {7, 5, 9, 11};
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    if (harm[k].empty() || !sep[k].ok) continue;
+    for (int n = 0; n < harmonics; ++n) {
+      io::Series d{"n = " + std::to_string(n + 1) + ", " + runs[k].label + ", " + runs[k].res->label,
+                   "linespoints pt " + std::to_string(point_types[n]) + " lc rgb '" + io::house_colour(k) + "'"};
+      for (const auto& g : harm[k]) d.add(g.x_m, g.a[n] / sep[k].incident_m);
+      along.series.push_back(d);
     }
-    if (data.empty()) gp << "NaN notitle";
-    gp << "\n";
-    for (const auto& d : data) gp.send1d(d);
   }
 
-  std::ostringstream tex;
-  tex.precision(3);
-  tex << "% generated by sphflume study breakwater-surface; do not edit\n\\clearpage\n\\section{Submerged breakwater: "
-         "free surface}\n\\label{sec:breakwater-surface}\nRegular waves of $T = " << T
+  out.section_title = "Submerged breakwater: free surface";
+  std::ostream& tex = out.section();
+  tex << "Regular waves of $T = " << T
       << "$~s ($\\omega^2 h/g = " << w.omega * w.omega * breakwater_depth_m / waves::standard_gravity
       << "$) over the crest $d/h = 0.5$, $B/h = 1$ (0.2~m high, 0.4~m wide, from 2.1~m) in the breakwater flume, at "
          "$H/h_1 = 0.1$ (linear theory's range) and $0.3$ (above it). Harmonics by least squares over the whole periods "
-         "from 20 to 30~s; Kr and Kt by Mansard \\& Funke at the seaward and lee gauges.\n"
-      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.9\\textwidth]{studies/breakwater-surface/surface.pdf}"
-         "\\caption{Thesis Fig.~15: elevation in front of, over and behind the crest; dashed, linear theory's transmitted "
-         "wave.}\\end{figure}\n"
-      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/breakwater-surface/harmonics.pdf}"
-         "\\caption{Harmonic amplitudes along the flume: the crest releases higher harmonics.}\\end{figure}\n"
-      << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrr}\\toprule\nrun & resolution & $K_r$ & $K_r^{th}$ & "
+         "from 20 to 30~s; Kr and Kt by Mansard \\& Funke at the seaward and lee gauges.\n";
+  out.figure(std::move(surface));
+  out.figure({"harmonics", 1100, 650, "", {}, {along}, "Harmonic amplitudes along the flume: the crest releases higher harmonics."});
+  tex << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrr}\\toprule\nrun & resolution & $K_r$ & $K_r^{th}$ & "
          "$K_t$ & $K_t^{th}$ & wall time [s]\\\\\\midrule\n";
   for (std::size_t k = 0; k < res.size(); ++k) {
     if (!sep[k].ok) continue;
     tex << tex_escape(runs[k].label) << " & " << tex_escape(runs[k].res->label) << " & " << sep[k].Kr << " & "
         << sep[k].Kr_theory << " & " << sep[k].Kt << " & " << sep[k].Kt_theory << " & " << res[k].run.wall_time_s << "\\\\\n";
   }
-  tex << "\\bottomrule\\end{tabular}\\caption{Reflection and transmission of the regular waves.}\\end{table}\n"
-      << findings_tex(v.findings);
-  io::write_text_atomically(dir + "/section.tex", tex.str());
-  return v;
+  tex << "\\bottomrule\\end{tabular}\\caption{Reflection and transmission of the regular waves.}\\end{table}\n";
+  out.preview("breakwater", "The breakwater studies' base scene as built ($d/h = 0.5$, $B/h = 1$, sponge; thesis Fig.~14).");
 }
 
-Verdict run_breakwater_velocity(const std::string& dir, Form form, const SweepOptions& sweep) {
-  const Resolution& res_used = form == Form::quick ? coarse_resolution : production_resolution;
+void run_velocity(const StudyContext& ctx, StudyOutput& out) {
+  const std::string& dir = ctx.dir;
+  const Resolution& res_used = ctx.form == Form::quick ? coarse_resolution : production_resolution;
   const double T = multisine_repeat_s / order, H = linear_h_over_h1 * crest.crest_depth_m();
   Case k = regular_case(crest, res_used, order, H);
   k.label += ", frames";
@@ -277,13 +236,11 @@ Verdict run_breakwater_velocity(const std::string& dir, Form form, const SweepOp
       if (s > max_speed) { max_speed = s; max_speed_x = f.x[i]; max_speed_y = f.y[i]; }
     }
   };
-  const auto res = run_sweep("studies/breakwater/base.toml", {k}, sweep, hook);
+  const auto res = run_sweep("studies/breakwater/base.toml", {k}, ctx.sweep, hook);
   const auto& r = res.front();
   io::write_pvd(dir + "/frames/velocity.pvd", written);
 
-  Verdict v;
-  v.study = "breakwater-velocity";
-  v.form = form;
+  Verdict& v = out.verdict;
   v.particle_steps = r.particle_steps;
   // Linear theory's orbital speed at the surface over the crest (depth h1, the incident amplitude
   // H/2 times Green's shoaling factor (h/h1)^(1/4)); the fluid may not exceed twice it.
@@ -307,9 +264,9 @@ Verdict run_breakwater_velocity(const std::string& dir, Form form, const SweepOp
     << written.size() << " VTU frames in frames/velocity.pvd";
   v.findings.push_back(f.str());
 
-  std::ostringstream tex;
-  tex << "% generated by sphflume study breakwater-velocity; do not edit\n\\clearpage\n\\section{Submerged breakwater: "
-         "velocity field}\n\\label{sec:breakwater-velocity}\nRegular waves of $T = "
+  out.section_title = "Submerged breakwater: velocity field";
+  std::ostream& tex = out.section();
+  tex << "Regular waves of $T = "
       << T << "$~s, $H/h_1 = 0.1$, over the crest $d/h = 0.5$, $B/h = 1$, " << tex_escape(res_used.label)
       << ": particles coloured by speed with velocity vectors (the fastest two spacings long) from 0.8~m in front of "
          "the crest to 0.8~m behind it, at four phases of the last period (thesis Fig.~16). The same frames are written "
@@ -317,10 +274,15 @@ Verdict run_breakwater_velocity(const std::string& dir, Form form, const SweepOp
   for (std::size_t i = 0; i < stems.size(); ++i)
     tex << "\\includegraphics[width=0.49\\textwidth]{studies/breakwater-velocity/" << stems[i] << ".pdf}"
         << (i % 2 == 1 ? "\\\\\n" : "\\hfill\n");
-  tex << "\\caption{Thesis Fig.~16: velocity near the crest at phases 0, T/4, T/2, 3T/4 of the last period.}\\end{figure}\n"
-      << findings_tex(v.findings);
-  io::write_text_atomically(dir + "/section.tex", tex.str());
-  return v;
+  tex << "\\caption{Thesis Fig.~16: velocity near the crest at phases 0, T/4, T/2, 3T/4 of the last period.}\\end{figure}\n";
 }
+
+const bool registered_surface = register_study(
+    {"breakwater-surface", "the free surface in front of, over and behind the submerged crest, and its harmonics (thesis Fig. 15)",
+     run_surface, 50});
+const bool registered_velocity = register_study(
+    {"breakwater-velocity", "the velocity field near the crest at four phases, and VTU frames (thesis Fig. 16)", run_velocity, 51});
+
+}  // namespace
 
 }  // namespace studies

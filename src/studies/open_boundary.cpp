@@ -15,16 +15,11 @@
 // reflected wave lose height between the zone and the gauges, so Kr is also given corrected
 // for it: Kr exp(2 kappa (x_s - x_c)), kappa fitted on the incident wave alone at three
 // upstream gauges (1.5 L, 2.5 L, 3.5 L), each in its window before any reflection arrives.
-#include <gnuplot-iostream.h>
-
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "flume/flume.hpp"
-#include "io/outputs.hpp"
 #include "io/scene.hpp"
-#include "io/plots.hpp"
 #include "studies/open_boundary.hpp"
 #include "waves/dispersion.hpp"
 #include "waves/harmonics.hpp"
@@ -136,9 +131,8 @@ std::string short_label(std::string s) {
   return s;
 }
 
-Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>& absorbers,
-                          const std::vector<PresetForm>& forms, const std::string& dir, const SweepOptions& sweep, const std::string& what,
-                          const std::string& thesis_best) {
+void run_open_boundary(const std::vector<Absorber>& absorbers, const std::vector<PresetForm>& forms, const SweepOptions& sweep,
+                       const std::string& what, const std::string& thesis_best, StudyOutput& out_files) {
   const std::string base = base_scene;
   const double L = base_wavelength_m();
   std::vector<Case> cases;
@@ -152,10 +146,9 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
   std::vector<AbsorberOutcome> out;
   for (const auto& r : res) out.push_back(analyse_absorber(r));
 
-  Verdict v;
-  v.study = study;
-  io::AtomicTextFile csv(dir + "/summary.csv");
-  csv.out() << "absorber,form,status,Kr,Kr_decay_corrected,decay_percent_per_L,height_cv,window_from_s,window_to_s,"
+  Verdict& v = out_files.verdict;
+  std::ostream& csv = out_files.file("summary.csv");
+  csv << "absorber,form,status,Kr,Kr_decay_corrected,decay_percent_per_L,height_cv,window_from_s,window_to_s,"
                "particles,steps,wall_time_s\n";
   for (std::size_t k = 0; k < res.size(); ++k) {
     const auto& r = res[k];
@@ -163,7 +156,7 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
     const Absorber& a = absorbers[k % absorbers.size()];
     const PresetForm& f = forms[k / absorbers.size()];
     v.particle_steps += r.particle_steps;
-    csv.out() << '"' << a.label << "\",\"" << f.label << "\"," << (o.ok ? "ok" : "failed") << "," << o.Kr << ","
+    csv << '"' << a.label << "\",\"" << f.label << "\"," << (o.ok ? "ok" : "failed") << "," << o.Kr << ","
               << o.Kr_corrected << "," << o.decay_per_L << "," << o.steadiness << "," << o.t_from << "," << o.t_to << ","
               << r.particles << "," << r.run.steps << "," << r.run.wall_time_s << "\n";
     if (!o.ok) {
@@ -176,7 +169,6 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
                          "target: the best absorber reflects at most 10 %", 0.10, o.Kr_corrected <= 0.10, ""});
     v.metrics.push_back({"Kr (as measured), " + r.c.label, o.Kr, "Mansard-Funke, three gauges", 0.10, o.Kr <= 0.10, ""});
   }
-  csv.commit();
 
   // Findings: the best absorber per form, and whether the thesis's conclusion holds.
   for (std::size_t f = 0; f < forms.size(); ++f) {
@@ -220,57 +212,32 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
   }
 
   // Figures: Kr per absorber and form; the height per period at the first separation gauge.
-  for (const char* ext : {"png", "pdf"}) {
-    {
-      Gnuplot gp;
-      gp << io::figure_output(dir + "/reflection", ext, 1100, 650);
-      gp << "set title 'Reflection coefficient of the far end (" << what << "), thesis case 1'\n"
-         << "set ylabel 'K_r'\nset grid ytics\nset key top right\nset yrange [0:*]\nset style data linespoints\n"
-         << "set xtics (";
-      for (std::size_t a = 0; a < absorbers.size(); ++a) gp << (a ? ", " : "") << "'" << absorbers[a].label << "' " << a;
-      gp << ") rotate by -20\nset xrange [-0.5:" << absorbers.size() - 0.5 << "]\n";
-      gp << "plot 0.1 with lines dt 2 lc rgb '#808080' title 'K_r = 0.10'";
-      for (std::size_t f = 0; f < forms.size(); ++f)
-        gp << ", '-' with linespoints lw 2 pt 7 title '" << forms[f].label << ", decay-corrected'"
-           << ", '-' with points pt 6 ps 1.5 title '" << forms[f].label << ", as measured'";
-      gp << "\n";
-      for (std::size_t f = 0; f < forms.size(); ++f) {
-        std::vector<std::pair<double, double>> c, m;
-        for (std::size_t a = 0; a < absorbers.size(); ++a) {
-          const auto& o = out[f * absorbers.size() + a];
-          if (o.ok) { c.emplace_back(a, o.Kr_corrected); m.emplace_back(a, o.Kr); }
-        }
-        if (c.empty()) { c.emplace_back(0, NAN); m.emplace_back(0, NAN); }
-        gp.send1d(c);
-        gp.send1d(m);
-      }
+  std::string ticks = "set xtics (";
+  for (std::size_t a = 0; a < absorbers.size(); ++a) ticks += (a ? ", " : "") + io::gnuplot_quoted(absorbers[a].label) + " " + std::to_string(a);
+  io::Panel kr{"Reflection coefficient of the far end (" + what + "), thesis case 1", "", "K_r",
+               {"set grid noxtics ytics", "set yrange [0:*]", ticks + ") rotate by -20",
+                "set xrange [-0.5:" + std::to_string(absorbers.size() - 0.5) + "]"},
+               {io::reference_curve("0.1", "K_r = 0.10")}};
+  for (std::size_t f = 0; f < forms.size(); ++f) {
+    io::Series c{forms[f].label + ", decay-corrected", "linespoints lw 2 pt 7 lc rgb '" + std::string(io::house_colour(f)) + "'"};
+    io::Series m{forms[f].label + ", as measured", "points pt 6 ps 1.5 lc rgb '" + std::string(io::house_colour(f)) + "'"};
+    for (std::size_t a = 0; a < absorbers.size(); ++a) {
+      const auto& o = out[f * absorbers.size() + a];
+      if (o.ok) { c.add(a, o.Kr_corrected); m.add(a, o.Kr); }
     }
-    {
-      Gnuplot gp;
-      gp << io::figure_output(dir + "/steadiness", ext, 1100, 650);
-      gp << "set title 'Wave height per period at x = 4.5 L after the reflection has arrived'\n"
-         << "set xlabel 't [s]'\nset ylabel 'H [m]'\nset grid\nset key outside right\n";
-      gp << "plot ";
-      bool first = true;
-      for (std::size_t k = 0; k < res.size(); ++k) {
-        gp << (first ? "" : ", ") << "'-' with linespoints lw 1.5 title '" << res[k].c.label << "'";
-        first = false;
-      }
-      gp << "\n";
-      for (std::size_t k = 0; k < res.size(); ++k) {
-        std::vector<std::pair<double, double>> p;
-        for (std::size_t i = 0; i < out[k].period_mid.size(); ++i) p.emplace_back(out[k].period_mid[i], out[k].period_height[i]);
-        if (p.empty()) p.emplace_back(0, NAN);
-        gp.send1d(p);
-      }
-    }
+    kr.series.push_back(c);
+    kr.series.push_back(m);
+  }
+  io::Panel steady{"Wave height per period at x = 4.5 L after the reflection has arrived", "t [s]", "H [m]", {"set key outside right"}};
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    io::Series p{res[k].c.label, "linespoints lw 1.5"};
+    for (std::size_t i = 0; i < out[k].period_mid.size(); ++i) p.add(out[k].period_mid[i], out[k].period_height[i]);
+    steady.series.push_back(p);
   }
 
-  std::ostringstream tex;
-  tex.precision(3);
-  tex << "% generated by sphflume study " << study << "; do not edit\n\\clearpage\n\\section{Open-boundary structure: "
-      << what << "}\n\\label{sec:" << study << "}\n"
-      << "Thesis case 1 ($d = 0.8$~m, $T = 2$~s, stroke 0.1~m) with the absorber zone from $x_s = " << zone_start_L
+  out_files.section_title = "Open-boundary structure: " + what;
+  std::ostream& tex = out_files.section();
+  tex << "Thesis case 1 ($d = 0.8$~m, $T = 2$~s, stroke 0.1~m) with the absorber zone from $x_s = " << zone_start_L
       << "\\,L$ to the far wall. Kr by Mansard \\& Funke from gauges at 4.5, 4.6 and 4.75~$L$ in the window between the "
          "arrival of the wave reflected at the zone's far end and that of the paddle's re-reflection; also corrected "
          "for the scheme's decay along the flume, measured on the incident wave at 1.5, 2.5 and 3.5~$L$.\n"
@@ -287,91 +254,79 @@ Verdict run_open_boundary(const std::string& study, const std::vector<Absorber>&
     else tex << "\\multicolumn{4}{c}{not analysed}";
     tex << " & " << res[k].run.wall_time_s << "\\\\\n";
   }
-  tex << "\\bottomrule\\end{tabular}\\caption{Reflection of the far end (" << what << ").}\\end{table}\n"
-      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/" << study
-      << "/reflection.pdf}\\caption{Kr per absorber.}\\end{figure}\n"
-      << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/" << study
-      << "/steadiness.pdf}\\caption{Wave height per period at 4.5~$L$.}\\end{figure}\n";
-  if (study == "open-boundary-type")
-    tex << "\\begin{figure}[htbp]\\centering\\includegraphics[width=0.85\\textwidth]{studies/open-boundary-type/types.pdf}"
-           "\\caption{The three open-boundary structures as built (sphflume's own definitions: the thesis gives no "
-           "drawing): vertical plates, horizontal plates and a lattice of single wall particles.}\\end{figure}\n";
-  tex << findings_tex(v.findings);
-  io::write_text_atomically(dir + "/section.tex", tex.str());
-  return v;
+  tex << "\\bottomrule\\end{tabular}\\caption{Reflection of the far end (" << what << ").}\\end{table}\n";
+  out_files.figure({"reflection", 1100, 650, "", {}, {kr}, "Kr per absorber."});
+  out_files.figure({"steadiness", 1100, 650, "", {}, {steady}, "Wave height per period at 4.5~$L$."});
 }
 
 // A drawing of each structure type as built (particles near the zone's start), for the report.
-void draw_types(const std::string& dir, const std::vector<Absorber>& absorbers) {
+io::Figure types_figure(const std::vector<Absorber>& absorbers) {
   const std::string base = base_scene;
   const double L = base_wavelength_m(), xs = zone_start_L * L;
-  std::vector<const Absorber*> structures;
-  for (const auto& a : absorbers)
-    if (a.type != "none" && a.type != "sponge") structures.push_back(&a);
-  for (const char* ext : {"png", "pdf"}) {
-    Gnuplot gp;
-    gp << io::figure_output(dir + "/types", ext, 1200, 420 * static_cast<int>(structures.size()));
-    gp << "set multiplot layout " << structures.size() << ",1\n";
-    for (const Absorber* a : structures) {
-      auto sets = absorber_sets(*a, L);
-      const flume::Flume fl(io::load_scene(base, sets));
-      std::vector<std::pair<double, double>> water, wall;
-      const auto& f = fl.solver().fluid();
-      const auto& w = fl.solver().walls();
-      for (std::size_t i = 0; i < f.size(); ++i)
-        if (f.x[i] > xs - 0.6 && f.x[i] < xs + 1.6) water.emplace_back(f.x[i] - xs, f.y[i]);
-      for (std::size_t i = 0; i < w.size(); ++i)
-        if (w.x[i] > xs - 0.6 && w.x[i] < xs + 1.6) wall.emplace_back(w.x[i] - xs, w.y[i]);
-      std::ostringstream t;
-      t.precision(3);
-      t << a->label << ", spacing " << a->spacing << " dx (dx = " << fl.spacing() << " m): the zone starts at x - x_s = 0";
-      gp << "set title '" << t.str() << "'\nset size ratio -1\nset xrange [-0.6:1.6]\nset yrange [-0.15:1.25]\n"
-         << "set xlabel 'x - x_s [m]'\nset ylabel 'y [m]'\nset key outside right\n"
-         << "plot '-' with points pt 7 ps 0.5 lc rgb '#3070d0' title 'water', '-' with points pt 7 ps 0.6 lc rgb 'black' title 'wall'\n";
-      gp.send1d(water);
-      gp.send1d(wall);
-    }
-    gp << "unset multiplot\n";
+  io::Figure fig{"types", 1200, 0, "", {"set size ratio -1", "set xrange [-0.6:1.6]", "set yrange [-0.15:1.25]", "set key outside right"}};
+  fig.caption = "The three open-boundary structures as built (sphflume's own definitions: the thesis gives no "
+                "drawing): vertical plates, horizontal plates and a lattice of single wall particles.";
+  for (const auto& a : absorbers) {
+    if (a.type == "none" || a.type == "sponge") continue;
+    const flume::Flume fl(io::load_scene(base, absorber_sets(a, L)));
+    io::Series water{"water", "points pt 7 ps 0.5 lc rgb '#3070d0'"}, wall{"wall", "points pt 7 ps 0.6 lc rgb 'black'"};
+    const auto& f = fl.solver().fluid();
+    const auto& w = fl.solver().walls();
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.x[i] > xs - 0.6 && f.x[i] < xs + 1.6) water.add(f.x[i] - xs, f.y[i]);
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if (w.x[i] > xs - 0.6 && w.x[i] < xs + 1.6) wall.add(w.x[i] - xs, w.y[i]);
+    std::ostringstream t;
+    t.precision(3);
+    t << a.label << ", spacing " << a.spacing << " dx (dx = " << fl.spacing() << " m): the zone starts at x - x_s = 0";
+    fig.panels.push_back({t.str(), "x - x_s [m]", "y [m]", {}, {}, {water, wall}});
   }
+  fig.height_px = 420 * static_cast<int>(fig.panels.size());
+  return fig;
 }
-
-}  // namespace
 
 // The thesis preset decays the wave by 50 % per wavelength at 10 per depth, so its Kr cannot be
 // measured (study open-boundary-type, which always runs it); the spacing and length sweeps run
 // it in the full form only.
-static std::vector<PresetForm> presets_of(Form form) {
+std::vector<PresetForm> presets_of(Form form) {
   if (form == Form::full) return {thesis_form, modern_form};
   return {modern_form};
 }
 
 // The type study runs both presets at 10 per depth in every form; the full form adds the modern
 // preset at 20 per depth (dx = 0.04 m), where the gaps between plates hold five particles.
-Verdict run_open_boundary_type(const std::string& dir, Form form, const SweepOptions& sweep) {
+void run_type(const StudyContext& ctx, StudyOutput& out) {
   const std::vector<Absorber> a{{"none (plain wall)", "none"}, {"vertical plates", "vertical_plates"},
                                 {"horizontal plates", "horizontal_plates"}, {"lattice", "lattice"}, {"sponge", "sponge"}};
-  draw_types(dir, a);
   std::vector<PresetForm> forms{thesis_form, modern_form};
-  if (form == Form::full) forms.push_back(modern_fine_form);
-  return run_open_boundary("open-boundary-type", a, forms, dir, sweep, "type", "vertical plates");
+  if (ctx.form == Form::full) forms.push_back(modern_fine_form);
+  run_open_boundary(a, forms, ctx.sweep, "type", "vertical plates", out);
+  out.figure(types_figure(a));
 }
 
-Verdict run_open_boundary_spacing(const std::string& dir, Form form, const SweepOptions& sweep) {
-  return run_open_boundary("open-boundary-spacing",
-                           {{"spacing 2 dx", "vertical_plates", 2}, {"spacing 3 dx", "vertical_plates", 3},
-                            {"spacing 4 dx", "vertical_plates", 4}},
-                           presets_of(form), dir, sweep, "spacing of the vertical plates", "spacing 3 dx");
+void run_spacing(const StudyContext& ctx, StudyOutput& out) {
+  run_open_boundary({{"spacing 2 dx", "vertical_plates", 2}, {"spacing 3 dx", "vertical_plates", 3},
+                     {"spacing 4 dx", "vertical_plates", 4}},
+                    presets_of(ctx.form), ctx.sweep, "spacing of the vertical plates", "spacing 3 dx", out);
 }
 
-Verdict run_open_boundary_length(const std::string& dir, Form form, const SweepOptions& sweep) {
+void run_length(const StudyContext& ctx, StudyOutput& out) {
   std::vector<Absorber> a;
   for (double l : {0.5, 0.75, 1.0, 1.5, 2.0}) {
     std::ostringstream s;
     s << "length " << l << " L";
     a.push_back({s.str(), "vertical_plates", 3, l});
   }
-  return run_open_boundary("open-boundary-length", a, presets_of(form), dir, sweep, "length of the vertical-plate zone",
-                           "length 1 L");
+  run_open_boundary(a, presets_of(ctx.form), ctx.sweep, "length of the vertical-plate zone", "length 1 L", out);
 }
+
+const bool registered_type = register_study(
+    {"open-boundary-type", "which absorbing structure at the far end reflects least (thesis sec. III.1)", run_type, 20});
+const bool registered_spacing = register_study(
+    {"open-boundary-spacing", "how the spacing of the vertical plates changes their reflection", run_spacing, 21});
+const bool registered_length = register_study(
+    {"open-boundary-length", "how the length of the vertical-plate zone changes its reflection", run_length, 22});
+
+}  // namespace
 
 }  // namespace studies

@@ -1,17 +1,22 @@
-// What every study shares: a sweep of scenes run in-process (independent runs in parallel,
-// one thread each), the verdict (metrics with reference, tolerance and pass, findings, the
-// wall time it cost) and the files of a study (studies/README.md): verdict.json, CSV,
-// figures, section.tex, all under out/studies/<name>/.
+// The study skeleton. A study is one file under src/studies/ that registers itself
+// (register_study: its name, a line saying what it reproduces, and its run function). Its run
+// function runs its sweep (studies/sweep.hpp) in the form asked for, analyses each run and
+// declares what it found into a StudyOutput: metrics (value, reference, tolerance, pass) and
+// findings, CSV tables, figures (io::Figure) and the body of its report section. The one
+// runner, run_study, times it and writes everything under out/studies/<name>/ (studies/README.md):
+// the CSV files, the figures (PNG + PDF), section.tex and verdict.json, each atomically.
 #pragma once
-#include <functional>
 #include <map>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "flume/flume_spec.hpp"
-#include "flume/simulation.hpp"
+#include "io/figure.hpp"
+#include "io/tex.hpp"
+#include "studies/sweep.hpp"
 
 namespace studies {
 
@@ -19,7 +24,7 @@ struct Metric {
   std::string name;
   double value;
   std::string reference;  // what it is compared with
-  double tolerance;       // the bound it must meet (see `kind`)
+  double tolerance;       // the bound it must meet
   bool pass;
   std::string unit;
 };
@@ -40,70 +45,75 @@ struct Verdict {
   nlohmann::json to_json() const;
 };
 
-// One run of a sweep: a label and the --set overrides applied to the base scene.
-struct Case {
-  std::string label;
-  std::vector<std::string> overrides;
-  double frame_interval_s = 0;  // > 0: the sweep's frame hook sees the flume at these times
-  std::string scene = {};       // this case's base scene; empty: the sweep's
+// Where and how a study runs.
+struct StudyContext {
+  std::string dir;  // its output directory (files a study writes itself, such as frames, go here)
+  Form form = Form::standard;
+  SweepOptions sweep;
 };
 
-struct CaseResult {
-  Case c;
-  flume::FlumeSpec spec;
-  flume::RunResult run;
-  std::vector<double> t;                 // gauge times
-  std::vector<std::vector<double>> eta;  // per gauge
-  std::vector<std::vector<double>> probe;  // per probe reading (u, v, p of each probe), at the gauge times
-  std::vector<double> x_max;             // the fluid's largest x at the gauge times (a dam break's front) [m]
-  std::vector<double> energy_t, energy;  // total energy (kinetic + potential + elastic) at the energy times [J/m]
-  std::vector<double> wall_work;         // the paddle's work on the water since t = 0, at the same times [J/m]
-  double max_density_deviation = 0;      // max |rho/rho0 - 1| over the run
-  long particles_outside_tank = 0;       // fluid particles outside the tank at the end (left it, or lost)
-  std::size_t particles = 0;             // fluid + wall
-  double particle_steps = 0;
+// What a study declares; the runner writes it.
+class StudyOutput {
+ public:
+  StudyOutput(const std::string& study, Form form);
+
+  Verdict verdict;  // study and form set; the study adds metrics, findings and particle_steps
+
+  // The report section: the runner writes "\section{title}\label{sec:<study>}", then the
+  // body, then the findings as a list. The body is LaTeX, three significant digits by default.
+  std::string section_title;
+  std::ostream& section() { return section_; }
+
+  // A text file of the study's directory (a CSV table, runs.json; name relative to the
+  // directory), written by the runner. Asking for the same name again continues the file.
+  std::ostream& file(const std::string& name);
+
+  // A figure, drawn by the runner. With a caption it is also placed in the section's body here,
+  // as studies/<study>/<stem>.pdf at the figure's report_width.
+  void figure(io::Figure f);
+  // A scene as built (`make previews` draws out/previews/<name>.pdf), placed in the body here
+  // when it has been drawn.
+  void preview(const std::string& name, const std::string& caption);
+
+  // The runner's view.
+  const std::vector<std::pair<std::string, std::unique_ptr<std::ostringstream>>>& files() const { return files_; }
+  const std::vector<io::Figure>& figures() const { return figures_; }
+  std::string section_tex() const;  // the whole section.tex
+
+ private:
+  std::ostringstream section_;
+  std::vector<std::pair<std::string, std::unique_ptr<std::ostringstream>>> files_;
+  std::vector<io::Figure> figures_;
 };
 
-struct SweepOptions {
-  int jobs = 2;           // concurrent runs; the cores of finished runs go to those still running
-  std::string run_cache;  // directory of cached runs (out/cache/runs); empty: no cache
+using StudyFn = void (*)(const StudyContext&, StudyOutput&);
+
+struct StudyDefinition {
+  std::string name;     // its folder under out/studies/ and its make target (make study-<name>)
+  std::string summary;  // one line: what it reproduces (sphflume study --list)
+  StudyFn run;
+  int report_order;     // where its section goes in the report (the thesis's order: lower first)
 };
 
-// Runs every case of the sweep, longest first, `jobs` at a time, printing one line per finished
-// run. A run that goes unstable is returned with its health. `on_frame(case_index, flume,
-// frame_index)` is called at every frame of a case with a frame interval; it runs on the case's
-// worker thread, so it must only touch that case's data.
-//
-// The run cache: a run without frames is stored in run_cache under a hash of the solver's
-// identity (its sources, compiler and flags: cmake/solver_identity.cmake) and of the canonical
-// scene (io::canonical_scene), and a later sweep asking for the same scene of the same solver
-// reads it back instead of running it (bit for bit the same records; its
-// wall time is that of the original run). A case repeated within a sweep runs once.
-using FrameHook = std::function<void(std::size_t, const flume::Flume&, int)>;
-std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases,
-                                  const SweepOptions& options, const FrameHook& on_frame = {});
-inline std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases, int jobs,
-                                         const FrameHook& on_frame = {}) {
-  return run_sweep(base_scene, cases, SweepOptions{jobs, ""}, on_frame);
-}
+// Adds a study to the registry; a study file calls it once, at namespace scope:
+//   const bool registered = register_study({"wave-decay", "...", run});
+// Throws std::logic_error for a name registered twice.
+bool register_study(const StudyDefinition& definition);
+const std::map<std::string, StudyDefinition>& registry();
 
+// The report's study part: for every registered study in report order, its section.tex
+// (under studies_dir, as the report's LaTeX reaches it) where it has run.
+std::string report_sections_tex(const std::string& studies_dir);
 
-// A study is a function of (output directory, form, how to run its sweeps) -> verdict; it writes its own files.
-using StudyFn = std::function<Verdict(const std::string& out_dir, Form form, const SweepOptions& sweep)>;
-const std::map<std::string, StudyFn>& registry();
+// The one runner: runs the registered study `name` into out_dir in the given form, times it
+// (the verdict's wall_time_s is set here, nowhere else), writes its files and verdict.json, and
+// returns the process exit code: 0 when every metric passes, 4 when some miss (the study ran;
+// its verdict says what missed). Throws std::out_of_range for an unknown name.
+int run_study(const std::string& name, const std::string& out_dir, Form form, const SweepOptions& sweep);
 
-// The one runner: runs the registered study `name` into out_dir in the given form, timing it
-// (the verdict's wall_time_s is set here, nowhere else). Throws std::out_of_range for an
-// unknown name.
-Verdict run_study(const std::string& name, const std::string& out_dir, Form form, const SweepOptions& sweep);
-
-// Writes verdict.json (atomically) and returns the process exit code: 0 when every metric
-// passes, 4 when some miss (the study ran; its verdict says what missed).
-int write_verdict(const std::string& out_dir, const Verdict& v);
-
-// LaTeX for the sections: text with LaTeX's special characters escaped (% & # _ $ { } ^ ~ < > \), and the
-// findings as an itemize list.
-std::string tex_escape(const std::string& s);
-std::string findings_tex(const std::vector<std::string>& findings);
+// LaTeX for the sections: any text, escaped (io/tex.hpp).
+using io::tex_escape;
+// A figure of the report: \includegraphics of studies/<study>/<stem>.pdf with its caption.
+std::string figure_tex(const std::string& study, const std::string& stem, const std::string& caption, double width = 0.85);
 
 }  // namespace studies

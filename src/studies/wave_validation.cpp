@@ -1,7 +1,5 @@
 #include "studies/wave_validation.hpp"
 
-#include <gnuplot-iostream.h>
-
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -148,63 +146,49 @@ RunRecord record_of(const std::string& study, const CaseResult& r, const std::ve
   return o;
 }
 
-void write_runs(const std::string& path, const std::vector<RunRecord>& runs) {
+void write_runs(StudyOutput& out, const std::vector<RunRecord>& runs) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& r : runs) j.push_back(r.to_json());
-  io::write_text_atomically(path, j.dump(2) + "\n");
-  std::string csv_path = path.substr(0, path.size() - 5) + ".csv";
-  io::AtomicTextFile csv(csv_path);
-  csv.out() << "study,label,preset,case,rows,columns,h_over_dx,spacing_m,particles,steps,particle_steps,wall_time_s,"
-               "stable,H1_over_biesel_L,H1_error_L,phase_error_L_rad,nrms_L\n";
+  out.file("runs.json") << j.dump(2) << "\n";
+  std::ostream& csv = out.file("runs.csv");
+  csv << "study,label,preset,case,rows,columns,h_over_dx,spacing_m,particles,steps,particle_steps,wall_time_s,"
+         "stable,H1_over_biesel_L,H1_error_L,phase_error_L_rad,nrms_L\n";
   for (const auto& r : runs)
-    csv.out() << r.study << ",\"" << r.label << "\"," << r.preset << "," << r.thesis_case << "," << r.rows << ","
-              << r.columns << "," << r.h_over_dx << "," << r.spacing_m << "," << r.particles << "," << r.steps << ","
-              << r.particle_steps << "," << r.wall_time_s << "," << (r.stable ? 1 : 0) << "," << r.H1_over_biesel_L << "," << r.H1_error_L << ","
-              << r.phase_error_L_rad << "," << r.nrms_L << "\n";
-  csv.commit();
+    csv << r.study << ",\"" << r.label << "\"," << r.preset << "," << r.thesis_case << "," << r.rows << "," << r.columns << ","
+        << r.h_over_dx << "," << r.spacing_m << "," << r.particles << "," << r.steps << "," << r.particle_steps << ","
+        << r.wall_time_s << "," << (r.stable ? 1 : 0) << "," << r.H1_over_biesel_L << "," << r.H1_error_L << ","
+        << r.phase_error_L_rad << "," << r.nrms_L << "\n";
 }
 
-void plot_elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
-                                   const std::vector<GaugeComparison>& g, bool stokes2) {
+io::Figure elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
+                                    const std::vector<GaugeComparison>& g, bool stokes2) {
   const auto& s = r.spec;
   const double T = s.wavemaker.period_s, H = g.empty() ? 1 : g.front().biesel_m;
   const Wave wave(s);
-  for (const char* ext : {"png", "pdf"}) {
-    Gnuplot gp;
-    gp << io::figure_output(stem, ext, 1300, 300 * std::max<std::size_t>(1, g.size()) + 80);
-    gp << "set multiplot layout " << std::max<std::size_t>(1, g.size()) << ",1 title '" << title << "'\n";
-    gp << "set grid\nset key outside right\nset ylabel '{/Symbol h} / H_B'\nset yrange [-0.8:1.2]\n"
-       << "set style fill transparent solid 0.12 noborder\n";
-    for (std::size_t k = 0; k < g.size(); ++k) {
-      if (k + 1 == g.size()) gp << "set xlabel 't / T'\n";
-      std::ostringstream lab;
-      lab.precision(3);
-      lab << "gauge " << g[k].gauge << " (x = " << g[k].x_m << " m)";
-      if (g[k].ok)
-        lab << ": H_1/H_B = " << g[k].H1_over_biesel << ", phase error " << g[k].phase_error_rad << " rad, NRMS "
-            << g[k].nrms_linear;
-      gp << "set title '" << lab.str() << "'\n";
-      std::vector<std::pair<double, double>> sph, lin, st;
-      for (std::size_t i = 0; k < r.eta.size() && i < r.t.size(); ++i) {
-        sph.emplace_back(r.t[i] / T, r.eta[k][i] / H);
-        lin.emplace_back(r.t[i] / T, io::linear_theory_elevation(s, g[k].x_m, r.t[i]) / H);
-        if (r.t[i] >= g[k].t_from_s) st.emplace_back(r.t[i] / T, wave.stokes2(g[k].x_m, r.t[i]) / H);
-      }
-      gp << "plot '-' using 1:(-0.8):(1.2) with filledcurves lc rgb '#40a040' title 'steady window', "
-            "'-' with lines lw 2 lc rgb '#1f5fbf' title 'SPH', "
-            "'-' with lines lw 1.5 dt 2 lc rgb '#d04010' title 'linear (Biesel, dispersion)'";
-      if (stokes2) gp << ", '-' with lines lw 1.2 dt 3 lc rgb '#202020' title 'Stokes 2nd order'";
-      gp << "\n";
-      std::vector<std::tuple<double, double, double>> band;
-      if (g[k].ok) band = {{g[k].t_from_s / T, -0.8, 1.2}, {g[k].t_to_s / T, -0.8, 1.2}};
-      else band = {{0, 0, 0}};
-      gp.send1d(band);
-      gp.send1d(sph);
-      gp.send1d(lin);
-      if (stokes2) gp.send1d(st);
+  io::Figure fig{stem, 1300, 300 * static_cast<int>(std::max<std::size_t>(1, g.size())) + 80, title,
+                 {"set key outside right", "set yrange [-0.8:1.2]", "set style fill transparent solid 0.12 noborder"}};
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    std::ostringstream lab;
+    lab.precision(3);
+    lab << "gauge " << g[k].gauge << " (x = " << g[k].x_m << " m)";
+    if (g[k].ok)
+      lab << ": H_1/H_B = " << g[k].H1_over_biesel << ", phase error " << g[k].phase_error_rad << " rad, NRMS "
+          << g[k].nrms_linear;
+    io::Series band{"steady window", "filledcurves lc rgb '#40a040'"}, sph{"SPH", "lines lw 2 lc rgb '#1f5fbf'"},
+        lin{"linear (Biesel, dispersion)", "lines lw 1.5 dt 2 lc rgb '#d04010'"},
+        st{"Stokes 2nd order", "lines lw 1.2 dt 3 lc rgb '#202020'"};
+    band.using_columns = "1:(-0.8):(1.2)";
+    if (g[k].ok) { band.add(g[k].t_from_s / T, -0.8, 1.2); band.add(g[k].t_to_s / T, -0.8, 1.2); }
+    for (std::size_t i = 0; k < r.eta.size() && i < r.t.size(); ++i) {
+      sph.add(r.t[i] / T, r.eta[k][i] / H);
+      lin.add(r.t[i] / T, io::linear_theory_elevation(s, g[k].x_m, r.t[i]) / H);
+      if (r.t[i] >= g[k].t_from_s) st.add(r.t[i] / T, wave.stokes2(g[k].x_m, r.t[i]) / H);
     }
-    gp << "unset multiplot\nset output\n";
+    io::Panel p{lab.str(), k + 1 == g.size() ? "t / T" : "", "{/Symbol h} / H_B", {}, {}, {band, sph, lin}};
+    if (stokes2) p.series.push_back(st);
+    fig.panels.push_back(p);
   }
+  return fig;
 }
 
 }  // namespace studies

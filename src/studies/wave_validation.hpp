@@ -57,12 +57,12 @@ struct RunRecord {
   static RunRecord from_json(const nlohmann::json& j);
 };
 RunRecord record_of(const std::string& study, const CaseResult& r, const std::vector<GaugeComparison>& g);
-void write_runs(const std::string& path, const std::vector<RunRecord>& runs);  // runs.json + runs.csv beside it
+void write_runs(StudyOutput& out, const std::vector<RunRecord>& runs);  // runs.json and runs.csv
 
 // Fig. 9 of the thesis: eta / H_B against t / T at each gauge, SPH and theory (linear, and
-// Stokes second order when `stokes2`), the steady window shaded. Writes <stem>.png and .pdf.
-void plot_elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
-                                   const std::vector<GaugeComparison>& g, bool stokes2);
+// Stokes second order when `stokes2`), the steady window shaded; one panel per gauge.
+io::Figure elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
+                                    const std::vector<GaugeComparison>& g, bool stokes2);
 
 
 }  // namespace studies

@@ -1,7 +1,7 @@
 // A run stopped at a checkpoint and resumed gives bit-identical gauges, energy, probes,
 // frames and final state to the run that was never stopped, with every effect switched on,
-// for both integrators; on 1 and 2 threads alike. Also: a damaged checkpoint is refused
-// with a clear message, and `sphflume run` stopped by SIGTERM resumes from the command line.
+// for both integrators; on 1 and 2 threads alike. Also: a damaged checkpoint (cut short, a
+// byte flipped in its state or header) is refused by its checksum with a clear message, and `sphflume run` stopped by SIGTERM resumes from the command line.
 #define BOOST_TEST_MODULE restart
 #include <omp.h>
 #include <sys/wait.h>
@@ -142,13 +142,30 @@ BOOST_AUTO_TEST_CASE(damaged_or_foreign_checkpoints_are_refused) {
                              {"figures", false}, {"frames", false}});
     flume::run(f, flume::schedule_of(spec), w, {}, &stop);
   }
+  // Cut short, one byte flipped in the state or in the header: each refused by its checksum
+  // before anything is restored, with a message saying so.
   const std::string whole = slurp(tmp / "checkpoint.bin");
-  std::ofstream(tmp / "cut.bin", std::ios::binary) << whole.substr(0, whole.size() / 2);
-  const io::Checkpoint c = io::read_checkpoint((tmp / "cut.bin").string());
-  flume::Flume f(spec);
-  io::RunWriter w(tmp.string(), f, false);
+  const auto refused_as_damaged = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(tmp / name, std::ios::binary) << bytes;
+    try {
+      io::read_checkpoint((tmp / name).string());
+    } catch (const std::runtime_error& e) {
+      BOOST_TEST_MESSAGE(name << ": " << e.what());
+      return std::string(e.what()).find("damaged checkpoint") != std::string::npos;
+    }
+    return false;
+  };
+  BOOST_TEST(refused_as_damaged("cut.bin", whole.substr(0, whole.size() / 2)));
+  for (const std::size_t at : {whole.size() / 3, whole.size() - 9}) {
+    std::string flipped = whole;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x40);
+    BOOST_TEST(refused_as_damaged("flipped.bin", flipped), "a flipped byte at " << at << " of " << whole.size());
+  }
+  const std::size_t in_header = whole.find("\"scene_file\"") + 3;  // a letter of the header's JSON
+  std::string header_flipped = whole;
+  header_flipped[in_header] = static_cast<char>(header_flipped[in_header] ^ 0x01);
+  BOOST_TEST(refused_as_damaged("header.bin", header_flipped));
   flume::RunCursor cursor;
-  BOOST_CHECK_THROW(io::restore_checkpoint(c, f, cursor, w), std::runtime_error);
   // A checkpoint of a coarser scene does not fit this one.
   const io::Checkpoint other = io::read_checkpoint((tmp / "checkpoint.bin").string());
   flume::Flume finer(io::parse_scene(text, scene_path, {"resolution.particles_per_depth=9"}));

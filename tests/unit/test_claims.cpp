@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -63,4 +65,44 @@ BOOST_AUTO_TEST_CASE(rows_follow_the_verdicts) {
   BOOST_TEST(t.str().find("\\begin{longtable}") != std::string::npos);
   BOOST_TEST(t.str().find("\\textbf{misses}") != std::string::npos);
   fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(a_comparison_is_judged_by_what_its_finding_says) {
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set");
+  const fs::path dir = fs::temp_directory_path() / "sphflume_test_claims_judge";
+  fs::remove_all(dir);
+  // One study per wording; each verdict passes every metric, so only the finding decides.
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"holds", "modern: the thesis found A best: its conclusion holds here"},
+      {"undecided", "modern: the thesis found A best: it reflects 0.02 more, within the reproducibility, so the data do not decide"},
+      {"does not hold", "modern: the thesis found A best: 0.2 more, beyond the reproducibility: its conclusion does not hold here"},
+      {"cannot judge", "modern: the thesis found A best: this form cannot judge it"},
+      {"no verdict in the finding", "modern: the thesis found A best"}};
+  std::ofstream claims(dir.string() + ".toml");
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    std::ostringstream name;
+    name << "s" << k;
+    const std::string study = name.str();
+    fs::create_directories(dir / study);
+    claims << "[[claim]]\nthesis = \"A is best\"\nstudy = \"" << study << "\"\nmetrics = \"Kr\"\nfinding = \"modern:\"\n"
+           << "judge = \"finding\"\n";
+    std::ofstream(dir / study / "verdict.json")
+        << R"({"study": ")" << study << R"(", "form": "standard", "metrics": [
+             {"name": "Kr, A", "value": 0.05, "tolerance": 0.1, "pass": true, "unit": ""}],
+             "findings": ["thesis: not this one", ")" << cases[k].second << R"("]})";
+  }
+  claims.close();
+  const std::string out = run(std::string(bin) + " claims --claims " + dir.string() + ".toml --studies " + dir.string());
+  BOOST_TEST_MESSAGE(out);
+  std::istringstream lines(out);
+  for (const auto& [verdict, finding] : cases) {
+    std::string row, result;
+    std::getline(lines, row);
+    std::getline(lines, result);
+    BOOST_TEST(row.rfind(verdict + " ", 0) == 0, "'" << row << "' should start with '" << verdict << "'");
+    BOOST_TEST(result.find("1 of 1 metrics") != std::string::npos);
+  }
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".toml");
 }

@@ -2,7 +2,9 @@
 // vanishes on a hydrostatic tank while Molteni & Colagrossi's does not; the laminar
 // viscosity gives nu Laplacian(u) for a parabolic shear; with no effect listed the rates are the
 // bare scheme's (continuity and pressure gradient), computed here by brute force, so no unlisted
-// effect acts; the sponge relaxes only its zone; shifting moves a displaced particle back.
+// effect acts; the sponge relaxes only its zone; shifting moves a displaced particle back; the
+// artificial viscosity and the Lennard-Jones wall on a pair; dummy-particle walls on a
+// hydrostatic column.
 #define BOOST_TEST_MODULE effects
 #include <boost/test/unit_test.hpp>
 #include <cmath>
@@ -287,4 +289,76 @@ BOOST_AUTO_TEST_CASE(lennard_jones_wall_is_monaghans_force_inside_r0_and_nothing
     BOOST_TEST(s.fluid().ay[0] == expected, boost::test_tools::tolerance(1e-12));
     BOOST_TEST(s.fluid().ax[0] == 0.0);
   }
+}
+
+BOOST_AUTO_TEST_CASE(dummy_walls_extrapolate_the_hydrostatic_pressure_and_mirror_the_velocity) {
+  // Adami, Hu & Adams (2012): a wall particle takes the Shepard average of the fluid pressure
+  // plus the weight of the fluid between, eq. 27, p_w = (sum_f p_f W + (g - a_w) . sum_f rho_f r_wf W) / sum_f W,
+  // its density from the EOS, and (no slip) the velocity 2 v_w - sum_f v_f W / sum_f W, eq. 23.
+  // A hydrostatic column moving at a uniform u over a resting bed of four layers: the sums by
+  // brute force, the pressure against rho0 g (d - y_w), the velocity against -u.
+  const double dx = 0.02, h = 2.0 * dx, d = 0.3, u = 0.05;
+  const int cols = 30, rows = 15;
+  sph::PhysicsConfig cfg;
+  cfg.kernel = sph::KernelType::WendlandC2;
+  cfg.spacing_m = dx;
+  cfg.smoothing_length_m = h;
+  cfg.eos.c0 = 20.0;
+  cfg.domain = {-0.5, -0.5, 1.5, 1.5};
+  cfg.effects.set(sph::Gravity{});
+  cfg.effects.set(sph::DummyParticleWalls{true});
+  const double g = cfg.gravity();
+  sph::FluidParticles f;
+  f.resize(static_cast<std::size_t>(cols * rows), false);
+  f.mass = cfg.eos.rho0 * dx * dx;
+  for (int i = 0; i < cols; ++i)
+    for (int j = 0; j < rows; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i * rows + j);
+      f.x[k] = (i + 0.5) * dx;
+      f.y[k] = (j + 0.5) * dx;
+      f.vx[k] = u;
+      f.vy[k] = 0.0;
+      f.rho[k] = cfg.eos.hydrostatic_density(d - f.y[k], g);
+      f.id[k] = static_cast<std::uint32_t>(k);
+    }
+  sph::WallParticles w;
+  w.mass = cfg.eos.rho0 * dx * dx;
+  for (int i = -4; i < cols + 4; ++i)
+    for (int layer = 0; layer < 4; ++layer) w.add((i + 0.5) * dx, -(layer + 0.5) * dx, 0);
+  const sph::Solver s(cfg, f, w, {});
+  const auto& fl = s.fluid();
+  const auto& wall = s.walls();
+  const sph::WendlandC2 W(h);
+  double worst_sum = 0, worst_physics = 0, worst_v = 0, worst_rho = 0;
+  int checked = 0;
+  for (std::size_t k = 0; k < wall.size(); ++k) {
+    if (wall.x[k] < 0.2 || wall.x[k] > 0.4) continue;  // away from the column's open sides
+    double sw = 0, spw = 0, sry = 0, svx = 0;
+    for (std::size_t j = 0; j < fl.size(); ++j) {
+      const double r = std::hypot(wall.x[k] - fl.x[j], wall.y[k] - fl.y[j]);
+      if (r >= W.support()) continue;
+      const double Wk = W.W(r);
+      sw += Wk;
+      spw += cfg.eos.pressure(fl.rho[j]) * Wk;
+      sry += fl.rho[j] * (wall.y[k] - fl.y[j]) * Wk;
+      svx += fl.vx[j] * Wk;
+    }
+    if (sw == 0) continue;
+    ++checked;
+    const double p = std::max(0.0, (spw - g * sry) / sw);
+    worst_sum = std::max(worst_sum, std::abs(wall.p[k] - p));
+    worst_physics = std::max(worst_physics, std::abs(wall.p[k] - cfg.eos.rho0 * g * (d - wall.y[k])));
+    worst_v = std::max({worst_v, std::abs(wall.vx_visc[k] - (-svx / sw)), std::abs(wall.vx_visc[k] + u), std::abs(wall.vy_visc[k])});
+    worst_rho = std::max(worst_rho, std::abs(wall.rho[k] - cfg.eos.density(wall.p[k])));
+  }
+  const double p_bed = cfg.eos.rho0 * g * d;
+  BOOST_TEST_MESSAGE(checked << " bed particles: |p_w - sums| " << worst_sum << " Pa, |p_w - rho0 g (d - y_w)| "
+                             << worst_physics << " Pa (rho0 g d = " << p_bed << " Pa)");
+  BOOST_TEST(checked == 30);  // the three layers within a support of the fluid, 0.2 <= x <= 0.4
+  BOOST_TEST(worst_sum <= 1e-9 * p_bed);
+  // What eq. 27 misses of the hydrostatic line: rho_f / rho0 - 1 (at most g d / c0^2 = 0.7 %)
+  // times the weight over a support; 1 % of the bed pressure is a bound with room.
+  BOOST_TEST(worst_physics <= 0.01 * p_bed);
+  BOOST_TEST(worst_v <= 1e-12);
+  BOOST_TEST(worst_rho <= 1e-9 * cfg.eos.rho0);
 }

@@ -1,5 +1,6 @@
 // The tank's sections of a scene: [scene], [fluid], [resolution], [tank], [absorber],
 // [[obstacle]], [[gauge]], [[probe]], [output] (docs/scene-format.md).
+#include <cstdio>
 #include <numbers>
 
 #include "io/presets.hpp"
@@ -24,13 +25,75 @@ double parse_gauge_x(const toml::node& n, const std::string& file, const std::st
   try {
     std::size_t used = 0;
     f = std::stod(text.substr(0, text.size() - 1), &used);
-    if (used != text.size() - 1) throw std::invalid_argument("");
+    if (used != text.size() - 1 || !std::isfinite(f)) throw std::invalid_argument("");
   } catch (const std::exception&) {
     throw SceneError(file, line_of(n), key, "= \"" + text + "\" is not a number of wavelengths like \"1.5L\"");
   }
   if (!wave) throw SceneError(file, line_of(n), key, "wavelengths need a wavemaker with a period_s");
   return f * wave->wavelength_m;
 }
+// A number for a message: %g, so 1e-12 does not print as 0.000000.
+std::string shown(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// How far the paddle's face travels from x = 0 [m] (half the stroke; a trajectory's largest excursion).
+double paddle_travel_m(const flume::FlumeSpec& s) {
+  if (s.wavemaker.type != flume::WavemakerSpec::Type::Piston) return 0.0;
+  double travel = 0.5 * s.wavemaker.stroke_m;
+  for (double x : s.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
+  return travel;
+}
+
+// The lowest point of the bed (0 for a flat bed).
+double bed_bottom_m(const flume::FlumeSpec& s) {
+  double y = 0;
+  for (const auto& p : s.bed) y = std::min(y, p.y);
+  return y;
+}
+
+// Do segments ab and cd share a point? (Orientation tests; collinear overlaps count.)
+bool segments_meet(flume::Point a, flume::Point b, flume::Point c, flume::Point d) {
+  const auto cross = [](flume::Point o, flume::Point p, flume::Point q) { return (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x); };
+  const auto sign = [](double v) { return (v > 0) - (v < 0); };
+  const auto within = [](flume::Point o, flume::Point p, flume::Point q) {  // q on the line op: inside its box?
+    return std::min(o.x, p.x) <= q.x && q.x <= std::max(o.x, p.x) && std::min(o.y, p.y) <= q.y && q.y <= std::max(o.y, p.y);
+  };
+  const int d1 = sign(cross(a, b, c)), d2 = sign(cross(a, b, d)), d3 = sign(cross(c, d, a)), d4 = sign(cross(c, d, b));
+  if (d1 * d2 < 0 && d3 * d4 < 0) return true;
+  return (d1 == 0 && within(a, b, c)) || (d2 == 0 && within(a, b, d)) || (d3 == 0 && within(c, d, a)) ||
+         (d4 == 0 && within(c, d, b));
+}
+
+// Why a polygon is not a solid body, or "" when it is one: a simple polygon (no repeated
+// vertex, no two edges meeting but neighbours at their shared vertex) enclosing at least the
+// area of one particle, dx^2.
+std::string polygon_problem(const std::vector<flume::Point>& poly, double dx) {
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (std::hypot(poly[i].x - poly[j].x, poly[i].y - poly[j].y) < 1e-6 * dx)
+        return "points " + std::to_string(i + 1) + " and " + std::to_string(j + 1) + " are the same (a repeated vertex)";
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
+      if (segments_meet(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]))
+        return "edges " + std::to_string(i + 1) + "-" + std::to_string((i + 1) % n + 1) + " and " + std::to_string(j + 1) + "-" +
+               std::to_string((j + 1) % n + 1) + " cross (a self-intersecting outline is not a body)";
+    }
+  double area2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % n];
+    area2 += a.x * b.y - b.x * a.y;
+  }
+  if (std::abs(area2) / 2 < dx * dx)
+    return "encloses " + shown(std::abs(area2) / 2) + " m^2, less than one particle's area (" + shown(dx * dx) + " m^2)";
+  return "";
+}
+
 }  // namespace
 
 void read_scene_section(Context& c, flume::FlumeSpec& s) {
@@ -96,17 +159,20 @@ void read_tank(Context& c, flume::FlumeSpec& s) {
     if (s.column_m->second - s.column_m->first < 2 * s.spacing_m)
       throw SceneError(file, c.column_line, "fluid.column_m", "the column must be at least two particle spacings wide");
   }
-  if (s.wavemaker.type == flume::WavemakerSpec::Type::Piston) {
-    double travel = 0.5 * s.wavemaker.stroke_m;
-    for (double x : s.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
-    if (travel > 0.25 * s.length_m)
-      throw SceneError(file, c.wavemaker_line, "wavemaker.stroke_m", "the paddle travel (" + std::to_string(travel) +
-                       " m) exceeds a quarter of the tank length");
-  }
-  const double cells = (s.length_m / s.spacing_m) * (s.wall_height_m / s.spacing_m);
+  if (const double travel = paddle_travel_m(s); travel > 0.25 * s.length_m)
+    throw SceneError(file, c.wavemaker_line, "wavemaker.stroke_m", "the paddle travel (" + std::to_string(travel) +
+                     " m) exceeds a quarter of the tank length");
+  // The particles as the builder lays them, counted before anything is built: every lattice
+  // site from below the bed's lowest point (its wall layers) to the top of the walls, over
+  // the tank and its end walls. An upper bound: water, walls and structures all sit on it.
+  const double layers = 8;  // wall layers below the bed and beyond the end walls, at most
+  const double columns = s.length_m / s.spacing_m + 2 * layers, rows = (s.wall_height_m - bed_bottom_m(s)) / s.spacing_m + layers;
+  const double cells = columns * rows;
   if (cells > static_cast<double>(max_particles))
-    throw SceneError(file, c.resolution_line, "resolution", "about " + std::to_string(static_cast<long>(cells)) +
-                     " particles would not fit in memory (limit " + std::to_string(max_particles) + ")");
+    throw SceneError(file, s.bed.empty() ? c.resolution_line : tank.line(), s.bed.empty() ? "resolution" : "tank.bed_m",
+                     "about " + std::to_string(static_cast<long>(cells)) + " particles would not fit in memory (limit " +
+                         std::to_string(max_particles) + "; the count is the lattice from the bed's lowest point, " +
+                         shown(bed_bottom_m(s)) + " m, to the top of the walls)");
 }
 
 void read_absorber(Context& c, flume::FlumeSpec& s) {
@@ -160,14 +226,24 @@ void read_obstacles(Context& c, flume::FlumeSpec& s) {
             s.bed.empty() ? 0.0 : s.bed.front().y, s.bed.empty() ? 0.0 : s.bed.back().y)) - 2 * s.spacing_m;
         ob.polygon = {{x, base}, {x + w, base}, {x + w, hgt}, {x, hgt}};
       }
+      const std::string where = o.full(o.has("polygon_m") ? "polygon_m" : "x_m");
+      // Down to the bed's wall layers (a rectangle stands sunk 2 dx into the bed).
+      const double floor_m = bed_bottom_m(s) - 4 * s.spacing_m;
       for (const auto& p : ob.polygon)
-        if (p.x <= 0 || p.x >= s.length_m || p.y >= s.wall_height_m)
-          throw SceneError(file, o.line(), o.full(o.has("polygon_m") ? "polygon_m" : "x_m"),
-                           "the obstacle must lie inside the tank (0 < x < length_m, below wall_height_m)");
+        if (p.x <= 0 || p.x >= s.length_m || p.y >= s.wall_height_m || p.y < floor_m)
+          throw SceneError(file, o.line(), where,
+                           "the obstacle must lie inside the tank (0 < x < length_m, from " + shown(floor_m) +
+                               " m, four spacings under the bed's lowest point, to below wall_height_m)");
+      const char* shape_key = o.has("polygon_m") ? "polygon_m" : "x_m";
+      if (const std::string why = polygon_problem(ob.polygon, s.spacing_m); !why.empty())
+        o.fail(shape_key, "is not a solid body: " + why);
       double minx = inf, maxx = -inf;
       for (const auto& p : ob.polygon) { minx = std::min(minx, p.x); maxx = std::max(maxx, p.x); }
       if (maxx - minx < 2 * s.spacing_m)
         throw SceneError(file, o.line(), o.full("width_m"), "the obstacle is narrower than two particle spacings");
+      if (const double reach = paddle_travel_m(s) + 2 * s.spacing_m; minx <= reach)
+        o.fail(shape_key, "the obstacle reaches into the paddle's travel (x <= " + shown(reach) +
+                              " m: half the stroke and two spacings)");
       for (const auto& prev : s.obstacles) {
         double pminx = inf, pmaxx = -inf;
         for (const auto& p : prev.polygon) { pminx = std::min(pminx, p.x); pmaxx = std::max(pmaxx, p.x); }
@@ -232,6 +308,16 @@ void read_output(Context& c, flume::FlumeSpec& s) {
     s.output.energy_interval_s = o.number("energy_interval_s", s.output.energy_interval_s, 0, s.duration_s, true);
     s.output.frame_interval_s = o.number("frame_interval_s", s.output.frame_interval_s, 0, 1e6);
     s.output.checkpoint_interval_s = o.number("checkpoint_interval_s", s.output.checkpoint_interval_s, 0, 1e6);
+    // A sampling clock finer than a thousand of the smallest steps the solver accepts would
+    // force steps it must take for a collapse: refused here as the bad value it is.
+    const double finest = 1000 * s.time_step.min_dt_s;
+    for (const auto& [key, v] : {std::pair{"gauge_interval_s", s.output.gauge_interval_s},
+                                 std::pair{"energy_interval_s", s.output.energy_interval_s},
+                                 std::pair{"frame_interval_s", s.output.frame_interval_s},
+                                 std::pair{"checkpoint_interval_s", s.output.checkpoint_interval_s}})
+      if (v > 0 && v < finest)
+        o.fail(key, "= " + shown(v) + " s is finer than 1000 x physics.time_step.min_dt_s (" + shown(finest) +
+                        " s): no sampling interval of a run is that short");
     o.finish();
   }
   top.finish();

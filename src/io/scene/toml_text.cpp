@@ -83,6 +83,8 @@ void apply_override(toml::table& root, const std::string& ov, const std::string&
   if (eq == std::string::npos || eq == 0)
     throw SceneError(file, 0, ov, "--set expects section.key=value");
   const std::string path = ov.substr(0, eq), value = ov.substr(eq + 1);
+  if (ov.find_first_of("\n\r") != std::string::npos)
+    throw SceneError(file, 0, path, "--set value contains a line break (one key=value per --set)");
   toml::table parsed;
   try {
     parsed = parse_toml("v = " + value, file, path);

@@ -1,5 +1,7 @@
 // The [wavemaker] section: a piston driven by a regular sine, a multisine or a measured
 // trajectory (docs/scene-format.md).
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 
@@ -26,14 +28,27 @@ std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, c
   bool header_seen = false;
   while (std::getline(in, s)) {
     ++ln;
+    if (ln == 1 && s.rfind("\xEF\xBB\xBF", 0) == 0) s.erase(0, 3);  // a UTF-8 byte-order mark is not data
+    if (!s.empty() && s.back() == '\r') s.pop_back();
     if (s.empty() || s[0] == '#') continue;
     std::replace(s.begin(), s.end(), ',', ' ');
     std::istringstream is(s);
     double t, x;
     if (!(is >> t >> x)) {
-      if (rows.empty() && !header_seen) { header_seen = true; continue; }  // one header line
+      // One header line of names is allowed before the data: a line whose first field is not
+      // a number. A row that starts with a number and then fails is an error, not a header.
+      std::istringstream first(s);
+      std::string word;
+      first >> word;
+      std::transform(word.begin(), word.end(), word.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      const bool non_finite = word.find("nan") != std::string::npos || word.find("inf") != std::string::npos;
+      const bool numeric = !word.empty() && (std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-' ||
+                                             word[0] == '+' || word[0] == '.');
+      if (rows.empty() && !header_seen && !numeric && !non_finite) { header_seen = true; continue; }
       throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": expected two numbers t, x");
     }
+    if (is >> std::ws; !is.eof())
+      throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": expected two numbers t, x, found more columns");
     if (!std::isfinite(t) || !std::isfinite(x))
       throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": non-finite value");
     if (!rows.empty() && t <= rows.back().first)

@@ -30,6 +30,7 @@
 #include "sph/eos.hpp"
 #include "sph/effects/pair.hpp"
 #include "sph/effects/parameter.hpp"
+#include "sph/effects/state.hpp"
 #include "sph/fluid_pair_pass.hpp"
 #include "sph/neighbour_list.hpp"
 #include "sph/particles.hpp"
@@ -47,6 +48,18 @@ struct DummyParticleWalls {
                              "the walls' viscous condition")};
   }
   std::string label() const { return std::string(name) + (no_slip ? " (no slip)" : " (free slip)"); }
+
+  // Its state: each wall particle's pressure, density and sound speed from the last pressure
+  // pass, and with no slip its extrapolated velocity.
+  template <class Fluid, class Walls>
+  auto state_fields(Fluid&, Walls& w) const {
+    using V = StateVector<Walls>;
+    std::vector<StateField<V>> s;
+    for (V* v : {&w.p, &w.rho, &w.p_over_rho2, &w.c}) s.push_back({"wall pressures", v, w.size()});
+    if (no_slip)
+      for (V* v : {&w.vx_visc, &w.vy_visc}) s.push_back({"wall velocities", v, w.size()});
+    return s;
+  }
 
   // The fluid at the evaluation level, each body's acceleration and gravity g (acting in -y).
   struct PressureInputs {

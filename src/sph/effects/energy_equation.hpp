@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "sph/effects/pair.hpp"
+#include "sph/effects/state.hpp"
 #include "sph/fluid_pair_pass.hpp"
 #include "sph/neighbour_list.hpp"
 
@@ -20,6 +21,12 @@ struct EnergyEquation {
   static constexpr std::string_view summary = "the energy equation, integrated and reported";
   static constexpr auto parameters() { return std::tuple{}; }
   std::string label() const { return std::string(name); }
+
+  // Its state: the specific internal energy and its rate, one per fluid particle.
+  template <class Fluid, class Walls>
+  auto state_fields(Fluid& f, Walls&) const {
+    return std::vector<StateField<StateVector<Fluid>>>{{"energy fields", &f.e, f.size()}, {"energy fields", &f.de, f.size()}};
+  }
 
   // The pass: writes de[i].
   template <class Kernel, class... Terms>

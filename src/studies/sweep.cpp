@@ -1,0 +1,218 @@
+// The sweep: a study's runs, run in-process (studies/sweep.hpp).
+#include "studies/sweep.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "flume/flume.hpp"
+#include "io/checkpoint.hpp"
+#include "io/outputs.hpp"
+#include "io/scene.hpp"
+
+namespace studies {
+
+namespace {
+struct Recorder : flume::RunObserver {
+  CaseResult* r;
+  std::size_t index;
+  const FrameHook* hook;
+  const std::atomic<int>* running;  // runs in progress in the sweep
+  int cores;
+  int threads = 0;
+  Recorder(CaseResult* res, std::size_t k, const FrameHook* h, const std::atomic<int>* run, int c)
+      : r(res), index(k), hook(h), running(run), cores(c) { share_cores(); }
+  // This run's share of the cores, re-read as the sweep's other runs finish (on this run's thread).
+  void share_cores() {
+    const int t = std::max(1, cores / std::max(1, running->load()));
+    if (t != threads) { omp_set_num_threads(t); threads = t; }
+  }
+  void on_progress(const flume::Flume&, double, double) override { share_cores(); }
+  void on_frame(const flume::Flume& f, int frame) override {
+    if (*hook) (*hook)(index, f, frame);
+  }
+  void on_gauges(const flume::Flume& f) override {
+    const auto e = f.gauge_elevations();
+    r->eta.resize(e.size());
+    r->t.push_back(f.solver().time());
+    for (std::size_t k = 0; k < e.size(); ++k) r->eta[k].push_back(e[k]);
+    const auto p = f.probe_readings();
+    r->probe.resize(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) r->probe[k].push_back(p[k]);
+    const auto& fl = f.solver().fluid();
+    r->x_max.push_back(fl.size() ? *std::max_element(fl.x.begin(), fl.x.end()) : 0.0);
+  }
+  void on_energy(const flume::Flume& f) override {
+    r->energy_t.push_back(f.solver().time());
+    r->energy.push_back(f.energy().total());
+    r->wall_work.push_back(f.solver().wall_work());
+  }
+};
+}  // namespace
+
+namespace {
+// FNV-1a, 64 bit: a cache key, not a cryptographic hash.
+std::uint64_t fnv1a(const std::string& data, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char ch : data) { h ^= ch; h *= 1099511628211ull; }
+  return h;
+}
+
+
+nlohmann::json to_json(const CaseResult& r, const std::string& scene) {
+  const auto& h = r.run.health;
+  const auto& ts = r.run.time_step;
+  return {{"format", 2}, {"scene", scene}, {"particles", r.particles}, {"particle_steps", r.particle_steps},
+          {"health", {{"ok", h.ok}, {"quantity", h.quantity}, {"detail", h.detail}, {"step", h.step},
+                      {"time_s", h.time_s}, {"particle", h.particle}, {"value", h.value}}},
+          {"wall_time_s", r.run.wall_time_s}, {"steps", r.run.steps}, {"settle_steps", r.run.settle_steps},
+          {"max_wall_penetrations", r.run.max_wall_penetrations}, {"max_speed_mps", r.run.max_speed_mps},
+          {"final_max_speed_mps", r.run.final_max_speed_mps},
+          {"time_step", {{"min_dt_s", ts.min_dt_s}, {"max_dt_s", ts.max_dt_s}, {"mean_dt_s", ts.mean_dt_s},
+                         {"limited_by_courant", ts.limited_by_courant}, {"limited_by_viscous", ts.limited_by_viscous},
+                         {"limited_by_force", ts.limited_by_force}, {"limited_by_output", ts.limited_by_output}}},
+          {"t", r.t}, {"eta", r.eta}, {"probe", r.probe}, {"x_max", r.x_max}, {"energy_t", r.energy_t},
+          {"energy", r.energy}, {"wall_work", r.wall_work}, {"max_density_deviation", r.max_density_deviation},
+          {"particles_outside_tank", r.particles_outside_tank}};
+}
+
+// Reads a cached run into r; false when there is none, or it is unreadable or of another scene.
+bool read_cached(const std::string& file, const std::string& scene, CaseResult& r) {
+  std::ifstream in(file);
+  if (!in) return false;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    if (j.at("format") != 2 || j.at("scene") != scene) return false;
+    auto& h = r.run.health;
+    const auto& jh = j.at("health");
+    h.ok = jh.at("ok"); h.quantity = jh.at("quantity"); h.detail = jh.at("detail"); h.step = jh.at("step");
+    h.time_s = jh.at("time_s"); h.particle = jh.at("particle"); h.value = jh.at("value");
+    r.run.wall_time_s = j.at("wall_time_s"); r.run.steps = j.at("steps"); r.run.settle_steps = j.at("settle_steps");
+    r.run.max_wall_penetrations = j.at("max_wall_penetrations"); r.run.max_speed_mps = j.at("max_speed_mps");
+    r.run.final_max_speed_mps = j.at("final_max_speed_mps");
+    auto& ts = r.run.time_step;
+    const auto& jt = j.at("time_step");
+    ts.min_dt_s = jt.at("min_dt_s"); ts.max_dt_s = jt.at("max_dt_s"); ts.mean_dt_s = jt.at("mean_dt_s");
+    ts.limited_by_courant = jt.at("limited_by_courant"); ts.limited_by_viscous = jt.at("limited_by_viscous");
+    ts.limited_by_force = jt.at("limited_by_force"); ts.limited_by_output = jt.at("limited_by_output");
+    r.particles = j.at("particles");
+    r.particle_steps = j.at("particle_steps");
+    r.t = j.at("t").get<std::vector<double>>();
+    r.eta = j.at("eta").get<std::vector<std::vector<double>>>();
+    r.probe = j.at("probe").get<std::vector<std::vector<double>>>();
+    r.x_max = j.at("x_max").get<std::vector<double>>();
+    r.energy_t = j.at("energy_t").get<std::vector<double>>();
+    r.energy = j.at("energy").get<std::vector<double>>();
+    r.wall_work = j.at("wall_work").get<std::vector<double>>();
+    r.max_density_deviation = j.at("max_density_deviation");
+    r.particles_outside_tank = j.at("particles_outside_tank");
+    return true;
+  } catch (const std::exception&) {
+    return false;  // a damaged entry is run again and overwritten
+  }
+}
+}  // namespace
+
+std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Case>& cases, const SweepOptions& options,
+                                  const FrameHook& on_frame) {
+  const int jobs = options.jobs;
+  std::vector<CaseResult> out(cases.size());
+  std::vector<std::string> scene(cases.size()), cache_file(cases.size());
+  std::vector<std::size_t> copy_of(cases.size());
+  std::vector<bool> done(cases.size(), false);
+  const bool caching = !options.run_cache.empty();
+  std::map<std::string, std::size_t> first_with;
+  // Parse every scene first: a bad override fails before any compute is spent.
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    out[k].c = cases[k];
+    const std::string& file = cases[k].scene.empty() ? base : cases[k].scene;
+    auto sets = cases[k].overrides;
+    std::ostringstream frames;
+    frames.precision(17);
+    frames << "output.frame_interval_s=" << (on_frame ? cases[k].frame_interval_s : 0.0);
+    sets.push_back(frames.str());
+    out[k].spec = io::load_scene(file, sets);
+    copy_of[k] = k;
+    const bool hooked = on_frame && cases[k].frame_interval_s > 0;
+    if (hooked) continue;
+    scene[k] = io::canonical_scene(file, sets);
+    if (scene[k].empty()) continue;
+    const auto [it, fresh] = first_with.emplace(scene[k], k);
+    if (!fresh) { copy_of[k] = it->second; done[k] = true; continue; }
+    if (!caching) continue;
+    std::ostringstream name;
+    name << options.run_cache << '/' << std::hex << fnv1a(std::string(io::solver_identity()) + '\n' + scene[k]) << ".json";
+    cache_file[k] = name.str();
+    if (read_cached(cache_file[k], scene[k], out[k])) {
+      done[k] = true;
+      std::fprintf(stderr, "  %-40s %7zu particles %8ld steps %8.1f s  %s (cached: %s)\n", out[k].c.label.c_str(),
+                   out[k].particles, out[k].run.steps, out[k].run.wall_time_s,
+                   out[k].run.health.ok ? "ok" : "UNSTABLE", cache_file[k].c_str());
+    }
+  }
+  // Longest runs first (cost ~ particles x steps, steps from the initial time-step bound), so the
+  // last runs to finish are short ones; and a run left alone takes the cores its finished
+  // neighbours gave up (results do not depend on the thread count: determinism test).
+  std::vector<std::size_t> order;
+  std::vector<double> cost(cases.size(), 0.0);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    if (done[k]) continue;
+    order.push_back(k);
+    const flume::Flume fl(out[k].spec);
+    const double dt = std::max(fl.solver().time_step_bound().dt, 1e-12);
+    cost[k] = static_cast<double>(fl.fluid_count() + fl.wall_count()) * (out[k].spec.duration_s + out[k].spec.settle_s) / dt;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  const int cores = std::max(1, jobs > 1 ? jobs : omp_get_max_threads());
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> running{0};
+  std::mutex print;
+  auto worker = [&]() {
+    for (std::size_t q = next++; q < order.size(); q = next++) {
+      const std::size_t k = order[q];
+      ++running;
+      CaseResult& r = out[k];
+      flume::Flume fl(r.spec);
+      Recorder rec(&r, k, &on_frame, &running, cores);
+      r.run = flume::run(fl, flume::schedule_of(r.spec), rec);
+      --running;
+      r.particles = fl.fluid_count() + fl.wall_count();
+      r.max_density_deviation = fl.solver().max_density_deviation_seen();
+      r.particles_outside_tank = fl.fluid_outside_tank();
+      r.particle_steps = static_cast<double>(r.particles) * (r.run.steps + r.run.settle_steps);
+      if (!cache_file[k].empty()) {
+        try {
+          std::filesystem::create_directories(options.run_cache);
+          io::write_text_atomically(cache_file[k], to_json(r, scene[k]).dump() + "\n");
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> lock(print);
+          std::fprintf(stderr, "  warning: run not cached (%s)\n", e.what());
+        }
+      }
+      std::lock_guard<std::mutex> lock(print);
+      std::fprintf(stderr, "  %-40s %7zu particles %8ld steps %8.1f s  %s\n", r.c.label.c_str(), r.particles,
+                   r.run.steps, r.run.wall_time_s, r.run.health.ok ? "ok" : ("UNSTABLE: " + r.run.health.detail).c_str());
+    }
+  };
+  std::vector<std::thread> pool;
+  const int workers = std::min<int>(std::max(1, jobs), static_cast<int>(std::max<std::size_t>(1, order.size())));
+  for (int j = 0; j < workers; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  for (std::size_t k = 0; k < cases.size(); ++k)
+    if (copy_of[k] != k) {
+      const Case c = out[k].c;
+      out[k] = out[copy_of[k]];
+      out[k].c = c;
+    }
+  return out;
+}
+
+}  // namespace studies
