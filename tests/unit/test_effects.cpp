@@ -22,6 +22,16 @@ flume::FlumeSpec tank(const std::string& effects, const std::string& extra = "")
                          "[physics]\nkernel = \"wendland_c2\"\neffects = " + effects + "\n" + extra,
                          "effects.toml");
 }
+// A solver configuration with no effect listed: kernel, spacing, smoothing length, c0 = 20 m/s, domain.
+sph::PhysicsConfig bare_config(sph::KernelType kernel, double dx, double h, sph::Box domain) {
+  sph::PhysicsConfig cfg;
+  cfg.kernel = kernel;
+  cfg.spacing_m = dx;
+  cfg.smoothing_length_m = h;
+  cfg.eos.c0 = 20.0;
+  cfg.domain = domain;
+  return cfg;
+}
 double max_abs(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -184,12 +194,7 @@ BOOST_AUTO_TEST_CASE(with_no_effect_listed_the_rates_are_the_bare_scheme) {
       f.rho[k] = 1000.0 * (1.0 + 0.002 * std::sin(9.0 * f.x[k] + 4.0 * f.y[k]));
       f.id[k] = static_cast<std::uint32_t>(k);
     }
-  sph::PhysicsConfig cfg;
-  cfg.kernel = sph::KernelType::CubicSpline;
-  cfg.spacing_m = dx;
-  cfg.smoothing_length_m = h;
-  cfg.eos.c0 = 20.0;
-  cfg.domain = {-0.5, -0.5, 1.0, 1.0};
+  const sph::PhysicsConfig cfg = bare_config(sph::KernelType::CubicSpline, dx, h, {-0.5, -0.5, 1.0, 1.0});
   const sph::Solver s(cfg, f, sph::WallParticles{}, {});
   const auto& g = s.fluid();
   const sph::CubicSpline W(h);
@@ -299,12 +304,7 @@ BOOST_AUTO_TEST_CASE(dummy_walls_extrapolate_the_hydrostatic_pressure_and_mirror
   // brute force, the pressure against rho0 g (d - y_w), the velocity against -u.
   const double dx = 0.02, h = 2.0 * dx, d = 0.3, u = 0.05;
   const int cols = 30, rows = 15;
-  sph::PhysicsConfig cfg;
-  cfg.kernel = sph::KernelType::WendlandC2;
-  cfg.spacing_m = dx;
-  cfg.smoothing_length_m = h;
-  cfg.eos.c0 = 20.0;
-  cfg.domain = {-0.5, -0.5, 1.5, 1.5};
+  sph::PhysicsConfig cfg = bare_config(sph::KernelType::WendlandC2, dx, h, {-0.5, -0.5, 1.5, 1.5});
   cfg.effects.set(sph::Gravity{});
   cfg.effects.set(sph::DummyParticleWalls{true});
   const double g = cfg.gravity();
