@@ -75,6 +75,13 @@ const Curve* find_curve(const std::vector<Curve>& curves, const Geometry& g, con
   return nullptr;
 }
 
+// The broadband curve's point at frequency f [Hz] (the regular waves run at its components), or nullptr.
+const SpectralPoint* point_at(const Curve& c, double f) {
+  for (const auto& b : c.o.points)
+    if (std::abs(b.frequency_hz - f) < 1e-9) return &b;
+  return nullptr;
+}
+
 struct Errors {
   double kr = 0, kr_at = 0, kt = 0, kt_at = 0;  // largest |dKr| and |Kt/Kt_th - 1|, and where [Hz]
   double kt_within_tol_below_hz = 0;            // Kt is within its tolerance at every frequency up to this one
@@ -292,9 +299,7 @@ void add_metrics(Verdict& v, const CurveStudy& cs, const CurveSweep& sw) {
       v.metrics.push_back({"analysed: " + sw.res[sw.regular_from + i].c.label, 0, p.ok ? "no broadband run" : p.why, 1, false, ""});
       continue;
     }
-    const SpectralPoint* q = nullptr;
-    for (const auto& b : bb->o.points)
-      if (std::abs(b.frequency_hz - p.frequency_hz) < 1e-9) q = &b;
+    const SpectralPoint* q = point_at(*bb, p.frequency_hz);
     if (!q) continue;
     const double gap = std::abs(p.Kr - q->Kr);
     const std::string where = fixed(p.frequency_hz, 2) + " Hz, " + cs.geometries.front().label() + ", " + production_resolution.label;
@@ -348,8 +353,7 @@ std::string regular_finding(const CurveStudy& cs, const CurveSweep& sw) {
   const Curve* bb = find_curve(sw.curves, cs.geometries.front(), &production_resolution);
   for (const auto& [gi, p] : sw.regular_points)
     if (p.ok && bb && bb->o.ok)
-      for (const auto& b : bb->o.points)
-        if (std::abs(b.frequency_hz - p.frequency_hz) < 1e-9) regular_gap = std::max(regular_gap, std::abs(p.Kr - b.Kr));
+      if (const SpectralPoint* b = point_at(*bb, p.frequency_hz)) regular_gap = std::max(regular_gap, std::abs(p.Kr - b->Kr));
   const double n = static_cast<double>(sw.regular_points.size());
   std::ostringstream m;
   m.precision(3);
