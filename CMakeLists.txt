@@ -27,14 +27,15 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 configure_file(${CMAKE_SOURCE_DIR}/src/io/presets.cpp.in ${CMAKE_BINARY_DIR}/generated/presets.cpp @ONLY)
 set(SPHFLUME_SCENE_READER_SOURCES
   src/io/scene/toml_text.cpp src/io/scene/sections.cpp src/io/scene/wavemaker.cpp
-  src/io/scene/physics.cpp src/io/scene/parse_scene.cpp ${CMAKE_BINARY_DIR}/generated/presets.cpp
+  src/io/scene/physics.cpp src/io/scene/cost.cpp src/io/scene/parse_scene.cpp ${CMAKE_BINARY_DIR}/generated/presets.cpp
   src/sph/effects.cpp)
 
 # `make fuzz`: only the scene reader, built with clang's libFuzzer, AddressSanitizer and
 # UndefinedBehaviorSanitizer, and toml++ compiled in (header-only) so it is instrumented too.
 option(SPHFLUME_FUZZ "Build only the scene-reader fuzz target (clang)" OFF)
 if(SPHFLUME_FUZZ)
-  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${SPHFLUME_SCENE_READER_SOURCES} src/waves/dispersion.cpp src/waves/wavemaker.cpp)
+  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${SPHFLUME_SCENE_READER_SOURCES} src/waves/dispersion.cpp src/waves/wavemaker.cpp
+                 src/flume/piston.cpp)
   target_include_directories(fuzz_scene PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_compile_options(fuzz_scene PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   # toml++ 3.3.0 asserts a parser invariant that "[" at the end of a line breaks, and then
@@ -93,6 +94,7 @@ add_library(sphflume_core STATIC
   src/waves/reflection.cpp
   ${SPHFLUME_SCENE_READER_SOURCES}
   src/io/outputs.cpp
+  src/io/atomic_file.cpp
   src/io/checkpoint.cpp
   src/io/vtu_writer.cpp
   src/io/plots.cpp
@@ -132,6 +134,7 @@ add_executable(sphflume
   src/cli/main.cpp
   src/cli/run_command.cpp
   src/cli/load_flume.cpp
+  src/cli/threads.cpp
   src/cli/preview_command.cpp
   src/cli/theory_command.cpp
   src/cli/bench_command.cpp
@@ -178,4 +181,5 @@ sphflume_test(test_restart stability tests/stability/test_restart.cpp)
 sphflume_test(test_blowup stability tests/stability/test_blowup.cpp)
 sphflume_test(test_stability_short stability tests/stability/test_stability_short.cpp)
 sphflume_test(test_paddle_work stability tests/stability/test_paddle_work.cpp)
-set_tests_properties(test_scene_errors test_preview test_claims test_restart test_blowup PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")
+sphflume_test(test_write_failure stability tests/stability/test_write_failure.cpp)
+set_tests_properties(test_scene_errors test_preview test_claims test_restart test_blowup test_write_failure PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

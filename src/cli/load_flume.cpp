@@ -8,10 +8,10 @@
 namespace cli {
 
 std::unique_ptr<flume::Flume> load_flume(const std::string& path, const std::vector<std::string>& sets, std::string& text,
-                                         const std::function<void(flume::FlumeSpec&)>& adjust) {
+                                         io::SceneFiles* files, const std::function<void(flume::FlumeSpec&)>& adjust) {
   try {
     if (text.empty()) text = io::read_scene_text(path);
-    flume::FlumeSpec spec = io::parse_scene(text, path, sets);
+    flume::FlumeSpec spec = io::parse_scene(text, path, sets, files);
     if (adjust) adjust(spec);
     return std::make_unique<flume::Flume>(spec);
   } catch (const io::SceneError& e) {

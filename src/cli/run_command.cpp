@@ -13,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/load_flume.hpp"
+#include "cli/threads.hpp"
 #include "flume/simulation.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv.hpp"
@@ -134,8 +135,10 @@ Action add_run_command(CLI::App& app) {
   run->add_option("--resume", args->resume, "Continue the stopped run in DIR from DIR/checkpoint.bin (same scene, overrides and options)");
   run->add_option("--set", args->sets, "Override a scene value: section.key=value (repeatable)");
   run->add_option("--threads", args->threads,
-                  "OpenMP threads (default: all hardware threads); more than the machine's hardware threads are "
-                  "capped to that number with a warning (more would only spin); results do not depend on it")
+                  "OpenMP threads (default: OMP_NUM_THREADS, or the CPUs this process may use that are idle when it "
+                  "starts); more than the CPUs in its affinity mask (as taskset, Slurm and containers set it) are "
+                  "capped to that number with a warning (more would only wait on each other); results do not "
+                  "depend on it")
       ->check(CLI::Range(1, 1024));
   run->add_option("--beside", args->beside,
                   "Another run's output directory (same gauges): its records are drawn beside this run's in "
@@ -148,6 +151,7 @@ Action add_run_command(CLI::App& app) {
     std::unique_ptr<flume::Flume> fl;
     std::optional<io::Checkpoint> resume;
     std::string scene_text;
+    io::SceneFiles scene_files;  // the trajectory's bytes: read now, or the checkpoint's copy
     if (!args->resume.empty()) {
       if (!args->scene.empty() || !args->sets.empty() || !args->out.empty()) {
         std::cerr << "sphflume: --resume DIR takes the scene, overrides and output directory from the checkpoint; "
@@ -156,13 +160,14 @@ Action add_run_command(CLI::App& app) {
       }
       try {
         resume = io::read_checkpoint(args->resume + "/checkpoint.bin");
-        const auto& h = resume->header;
-        args->scene = h.at("scene_file").get<std::string>();
-        args->sets = h.at("overrides").get<std::vector<std::string>>();
-        args->figures = h.at("figures").get<bool>();
-        args->frames = h.at("frames").get<bool>();
-        args->beside = h.value("beside", std::string());
-        scene_text = h.at("scene_text").get<std::string>();
+        io::RunInputs in = io::inputs_of(resume->header);
+        args->scene = in.scene_file;
+        args->sets = in.overrides;
+        args->figures = in.figures;
+        args->frames = in.frames;
+        args->beside = in.beside;
+        scene_text = in.scene_text;
+        scene_files = std::move(in.files);
         args->out = args->resume;
       } catch (const std::exception& e) {
         std::cerr << "sphflume: cannot resume: " << e.what() << "\n";
@@ -172,12 +177,6 @@ Action add_run_command(CLI::App& app) {
       std::cerr << "sphflume run: give SCENE and --out DIR (or --resume DIR)\n";
       return exit_bad_input;
     }
-    if (const int hardware = omp_get_num_procs(); args->threads > hardware) {
-      std::cerr << "sphflume: warning: --threads " << args->threads << " is more than the " << hardware
-                << " hardware threads of this machine; using " << hardware << "\n";
-      args->threads = hardware;
-    }
-    if (args->threads > 0) omp_set_num_threads(args->threads);
     // The output directory is made and written to before anything is built or run: a run
     // never finishes to find it cannot keep its results.
     if (!args->check)
@@ -185,7 +184,7 @@ Action add_run_command(CLI::App& app) {
         std::cerr << "sphflume run: --out " << args->out << ": " << why << "\n";
         return exit_bad_input;
       }
-    fl = load_flume(args->scene, args->sets, scene_text, [&](flume::FlumeSpec& s) {
+    fl = load_flume(args->scene, args->sets, scene_text, &scene_files, [&](flume::FlumeSpec& s) {
       if (!args->frames) s.output.frame_interval_s = 0;
     });
     if (!fl) return exit_bad_input;
@@ -200,16 +199,18 @@ Action add_run_command(CLI::App& app) {
       }
     }
     if (args->check) {
+      const io::RunCostEstimate cost = io::estimate_run_cost(spec);
       std::cout << "scene ok: " << fl->fluid_count() << " fluid + " << fl->wall_count() << " wall particles, dx = "
-                << spec.spacing_m << " m, h = " << fl->smoothing_length() << " m, c0 = " << fl->sound_speed() << " m/s\n";
+                << spec.spacing_m << " m, h = " << fl->smoothing_length() << " m, c0 = " << fl->sound_speed() << " m/s\n"
+                << "cost: about " << cost.steps << " steps (dt about " << cost.time_step_s << " s), "
+                << cost.particle_steps() << " particle-steps\n";
       return exit_ok;
     }
-    const int threads = args->threads > 0 ? args->threads : omp_get_max_threads();
+    const int threads = usable_threads(args->threads);
     std::filesystem::create_directories(args->out);
     io::RunWriter writer(args->out, *fl, isatty(STDERR_FILENO));
-    writer.set_checkpoint_header({{"scene_file", args->scene}, {"scene_text", scene_text}, {"overrides", args->sets},
-                                  {"figures", args->figures}, {"frames", args->frames},
-                                  {"beside", args->beside}});
+    writer.set_checkpoint_header(io::header_of(
+        {args->scene, scene_text, args->sets, scene_files, args->figures, args->frames, args->beside}));
     flume::RunCursor cursor;
     if (resume) {
       try {
@@ -231,6 +232,10 @@ Action add_run_command(CLI::App& app) {
     }
     writer.finish();
     auto summary = io::summary_json(*fl, result, threads);
+    if (!writer.write_failure().empty()) {
+      summary["status"] = "write_failed";
+      summary["write_failure"] = writer.write_failure();
+    }
     if (result.interrupted) {
       summary["status"] = "interrupted";
       if (result.while_settling) summary["interrupted_while_settling"] = true;
@@ -239,7 +244,7 @@ Action add_run_command(CLI::App& app) {
     if (!result.health.ok && result.while_settling) summary["failed_while_settling"] = true;
     if (spec.wavemaker.type == flume::WavemakerSpec::Type::Piston && !spec.gauges.empty())
       summary["wave_heights"] = io::wave_heights_json(spec, writer.gauge_t, writer.gauge_eta);
-    if (args->figures && !writer.gauge_t.empty() && !result.interrupted) {
+    if (args->figures && !writer.gauge_t.empty() && !result.interrupted && writer.write_failure().empty()) {
       try {
         if (!spec.gauges.empty())
           io::plot_gauges(args->out, spec, writer.gauge_t, writer.gauge_eta, run_label(spec),
@@ -251,8 +256,22 @@ Action add_run_command(CLI::App& app) {
     }
     if (beside)
       summary["beside"] = {{"dir", args->beside}, {"label", beside->series.label}, {"summary", beside->summary}};
-    io::write_text_atomically(args->out + "/summary.tex", io::summary_tex(summary));
-    io::write_text_atomically(args->out + "/summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    std::string summary_failure;
+    try {
+      io::write_text_atomically(args->out + "/summary.tex", io::summary_tex(summary));
+      io::write_text_atomically(args->out + "/summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    } catch (const io::WriteError& e) {
+      summary_failure = e.what();
+    }
+    if (!writer.write_failure().empty() || !summary_failure.empty()) {
+      std::cerr << "\nsphflume: " << (writer.write_failure().empty() ? summary_failure : writer.write_failure())
+                << "\nsphflume: the run stopped at t = " << fl->solver().time() << " s; every file in " << args->out
+                << " is complete (each is written whole or left as it was)";
+      if (std::filesystem::exists(writer.checkpoint_path()))
+        std::cerr << "; make room and continue from its last checkpoint with: sphflume run --resume " << args->out;
+      std::cerr << "\n";
+      return exit_error;
+    }
     if (result.interrupted && result.while_settling) {
       std::cerr << "\nsphflume: interrupted while the water settled (" << fl->solver().time() << " of " << spec.settle_s
                 << " s): no checkpoint, there is no run to continue yet; run the scene again\n";

@@ -14,18 +14,6 @@
 namespace flume {
 namespace {
 
-double interpolate_bed(const std::vector<Point>& bed, double x) {
-  if (bed.empty()) return 0.0;
-  if (x <= bed.front().x) return bed.front().y;
-  if (x >= bed.back().x) return bed.back().y;
-  for (std::size_t k = 1; k < bed.size(); ++k)
-    if (x <= bed[k].x) {
-      const double s = (x - bed[k - 1].x) / (bed[k].x - bed[k - 1].x);
-      return bed[k - 1].y + s * (bed[k].y - bed[k - 1].y);
-    }
-  return bed.back().y;
-}
-
 // Points every `step` of arc length along an open polyline (both ends included).
 void sample_polyline(const std::vector<Point>& line, double step, bool closed,
                      std::vector<Point>& out) {
@@ -126,7 +114,7 @@ bool point_in_polygon(const std::vector<Point>& poly, double x, double y) {
   return inside;
 }
 
-double Flume::bed_y(double x) const { return interpolate_bed(spec_.bed, x); }
+double Flume::bed_y(double x) const { return bed_height(spec_.bed, x); }
 
 double Flume::paddle_x(double t) const {
   const double dx = spec_.spacing_m;
@@ -166,10 +154,10 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     // Sampled from the far end back, so that the bed layers line up with the far wall's columns.
     const double off = 0.5 * dx + k * ws;
     std::vector<Point> surface, pts;
-    surface.push_back({x_bed_end, interpolate_bed(spec_.bed, x_bed_end)});
+    surface.push_back({x_bed_end, bed_height(spec_.bed, x_bed_end)});
     for (auto p = spec_.bed.rbegin(); p != spec_.bed.rend(); ++p)
       if (p->x > x_bed_start && p->x < x_bed_end) surface.push_back(*p);
-    surface.push_back({x_bed_start, interpolate_bed(spec_.bed, x_bed_start)});
+    surface.push_back({x_bed_start, bed_height(spec_.bed, x_bed_start)});
     // Offset along the bed's normal, not straight down: a steep slope or a step keeps its layers
     // off = 0.5 dx + k ws behind its face (found by the stability suite's step, where vertical
     // offsets put every layer of the face on one line and the water leaked through).
@@ -180,9 +168,9 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   const double top = spec_.wall_height_m;
   const std::uint16_t paddle_body = piston_ ? 1 : 0;
   for (int k = 0; k < layers; ++k) {
-    for (double y = interpolate_bed(spec_.bed, x_right) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
+    for (double y = bed_height(spec_.bed, x_right) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
       walls.add(x_right + k * ws, y, 0);
-    for (double y = interpolate_bed(spec_.bed, x_left) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
+    for (double y = bed_height(spec_.bed, x_left) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
       walls.add(x_left - k * ws, y, paddle_body);
   }
   for (const ObstacleSpec& o : spec_.obstacles) {
@@ -201,7 +189,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
       sample_polyline(ring, ws, true, pts);
       // Below the bed surface the bed's own layers are the wall already.
       for (const Point& p : pts)
-        if (p.y > interpolate_bed(spec_.bed, p.x) - 0.5 * dx + 0.5 * ws) walls.add(p.x, p.y, 0);
+        if (p.y > bed_height(spec_.bed, p.x) - 0.5 * dx + 0.5 * ws) walls.add(p.x, p.y, 0);
     }
   }
 
@@ -212,11 +200,11 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     const double step = a.spacing * dx, x0 = a.start_m, x1 = std::min(a.start_m + a.length_m, L - 0.25 * dx);
     if (a.type == AbsorberSpec::Type::VerticalPlates) {
       for (double x = x0; x <= x1 + 1e-9; x += step)
-        for (double y = interpolate_bed(spec_.bed, x) + 0.5 * dx; y <= top + 1e-9; y += ws) walls.add(x, y, 0);
+        for (double y = bed_height(spec_.bed, x) + 0.5 * dx; y <= top + 1e-9; y += ws) walls.add(x, y, 0);
     } else {
       const bool rows = a.type == AbsorberSpec::Type::HorizontalPlates;
       for (double x = x0; x <= x1 + 1e-9; x += rows ? ws : step)
-        for (double y = interpolate_bed(spec_.bed, x) - 0.5 * dx + step; y <= top + 1e-9; y += step) walls.add(x, y, 0);
+        for (double y = bed_height(spec_.bed, x) - 0.5 * dx + step; y <= top + 1e-9; y += step) walls.add(x, y, 0);
     }
   }
 
@@ -227,8 +215,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   cfg.smoothing_length_m = h;
   cfg.eos.rho0 = spec_.density_kgpm3;
   const double g = spec_.g_mps2();
-  const double v_scale = std::max(std::sqrt(g * d), piston_ ? piston_->max_speed_mps() : 0.0);
-  cfg.eos.c0 = spec_.sound_speed_mps ? *spec_.sound_speed_mps : spec_.mach_factor * v_scale;
+  cfg.eos.c0 = spec_.sound_speed_for(piston_ ? piston_->max_speed_mps() : 0.0);
   // The listed effects with the scene's parameters; each takes its scene-dependent defaults
   // from the flume's scales (resolve()), and the sponge comes from the absorber.
   cfg.effects = spec_.effects;
@@ -270,7 +257,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     for (long i = 0;; ++i) {
       const double x = x_first + static_cast<double>(i) * dx;
       if (x > x_last + 1e-9 * dx) break;
-      if (y <= interpolate_bed(spec_.bed, x)) continue;
+      if (y <= bed_height(spec_.bed, x)) continue;
       bool blocked = false;
       for (const auto& s : spec_.obstacles) blocked = blocked || point_in_polygon(s.polygon, x, y);
       if (blocked) continue;

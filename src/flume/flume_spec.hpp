@@ -1,6 +1,8 @@
 // What a flume is, as plain data: the scene file is read into this (src/io/scene/) and
 // the builder turns it into particles (flume_builder.cpp). SI units throughout.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,6 +14,20 @@
 namespace flume {
 
 struct Point { double x, y; };
+
+// The bed's height at x: linear between the polyline's points, level beyond its ends, 0 for
+// an empty (flat) bed.
+inline double bed_height(const std::vector<Point>& bed, double x) {
+  if (bed.empty()) return 0.0;
+  if (x <= bed.front().x) return bed.front().y;
+  if (x >= bed.back().x) return bed.back().y;
+  for (std::size_t k = 1; k < bed.size(); ++k)
+    if (x <= bed[k].x) {
+      const double s = (x - bed[k - 1].x) / (bed[k].x - bed[k - 1].x);
+      return bed[k - 1].y + s * (bed[k].y - bed[k - 1].y);
+    }
+  return bed.back().y;
+}
 
 // One sine of a multisine paddle signal: X_j(t) = (S_j/2) sin(2 pi t / T_j + phase_j).
 struct SineComponent {
@@ -123,6 +139,12 @@ struct FlumeSpec {
   // Gravity's acceleration: the gravity effect's, or the standard value when it is not listed
   // (wave theory still needs one).
   double g_mps2() const { return has<sph::Gravity>() ? effects.get<sph::Gravity>()->g : base::standard_gravity; }
+  // The reference sound speed c0: the scene's sound_speed_mps, or mach_factor x the largest
+  // of the long-wave celerity sqrt(g d) and the paddle's fastest motion (weakly compressible
+  // SPH, Monaghan 1994: a Mach number of 0.1 keeps density variations near 1 %).
+  double sound_speed_for(double paddle_speed_mps) const {
+    return sound_speed_mps ? *sound_speed_mps : mach_factor * std::max(std::sqrt(g_mps2() * depth_m), paddle_speed_mps);
+  }
 };
 
 }  // namespace flume

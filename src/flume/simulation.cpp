@@ -81,6 +81,10 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
     else if (dt.dt == dt.viscous) ++ts.limited_by_viscous;
     else ++ts.limited_by_courant;
     fire(solver.time());
+    if (obs.must_stop()) {
+      res.stopped_by_observer = true;
+      break;
+    }
     if (stop && *stop) {
       checkpoint();
       res.interrupted = true;

@@ -52,11 +52,15 @@ class RunObserver {
   virtual void on_checkpoint(const Flume&, const RunCursor&) {}
   // The health check failed; the solver still holds the last good fluid state.
   virtual void on_failure(const Flume&) {}
+  // The observer cannot keep what the run makes (a file could not be written): the run stops
+  // after this step, without a checkpoint (the last one, if any, stays as it was).
+  virtual bool must_stop() const { return false; }
 };
 
 struct RunResult {
   sph::Health health;
   bool interrupted = false;   // stopped on request, after a checkpoint (none while settling)
+  bool stopped_by_observer = false;  // stopped because the observer must_stop(): no checkpoint
   bool while_settling = false;  // the stop or the failure came while the water settled
   double wall_time_s = 0;
   long steps = 0;

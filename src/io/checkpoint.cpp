@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
 #include "io/outputs.hpp"
 #include "solver_identity.hpp"
 #include "sph/binary_io.hpp"
@@ -15,7 +16,7 @@ namespace io {
 namespace {
 constexpr char magic[] = "SPHFLUME-CHECKPOINT-1\n";
 constexpr std::uint64_t cursor_magic = 0x5350484643555231ull;  // "SPHFCUR1"
-constexpr int format = 2;  // 2: the header and the state under a CRC-32
+constexpr int format = 3;  // 2: the header and the state under a CRC-32; 3: the scene's other files in the header
 
 // CRC-32 (Boost.CRC) of the header's text and the state: a damaged checkpoint is refused, not resumed.
 std::uint32_t checksum(const std::string& header, const std::string& payload) {
@@ -24,7 +25,53 @@ std::uint32_t checksum(const std::string& header, const std::string& payload) {
   crc.process_bytes(payload.data(), payload.size());
   return crc.checksum();
 }
+
+// A string through JSON with every byte kept: as it is when it is valid UTF-8, else as
+// {"hex": "..."}.
+nlohmann::json exact(const std::string& bytes) {
+  try {
+    (void)nlohmann::json(bytes).dump();  // throws on invalid UTF-8
+    return bytes;
+  } catch (const nlohmann::json::type_error&) {
+    static const char digits[] = "0123456789abcdef";
+    std::string hex;
+    for (unsigned char ch : bytes) { hex += digits[ch >> 4]; hex += digits[ch & 15]; }
+    return {{"hex", hex}};
+  }
+}
+std::string exact(const nlohmann::json& j) {
+  if (j.is_string()) return j.get<std::string>();
+  const std::string hex = j.at("hex").get<std::string>();
+  std::string bytes;
+  for (std::size_t k = 0; k + 1 < hex.size(); k += 2) bytes += static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16));
+  return bytes;
+}
 }  // namespace
+
+nlohmann::json header_of(const RunInputs& r) {
+  nlohmann::json h{{"scene_file", exact(r.scene_file)}, {"scene_text", exact(r.scene_text)},
+                   {"overrides", nlohmann::json::array()}, {"scene_files", nlohmann::json::array()},
+                   {"figures", r.figures}, {"frames", r.frames}, {"beside", exact(r.beside)}};
+  for (const auto& o : r.overrides) h["overrides"].push_back(exact(o));
+  for (const auto& [path, bytes] : r.files) h["scene_files"].push_back({{"path", exact(path)}, {"bytes", exact(bytes)}});
+  return h;
+}
+
+RunInputs inputs_of(const nlohmann::json& h) {
+  try {
+    RunInputs r;
+    r.scene_file = exact(h.at("scene_file"));
+    r.scene_text = exact(h.at("scene_text"));
+    for (const auto& o : h.at("overrides")) r.overrides.push_back(exact(o));
+    for (const auto& f : h.at("scene_files")) r.files[exact(f.at("path"))] = exact(f.at("bytes"));
+    r.figures = h.at("figures").get<bool>();
+    r.frames = h.at("frames").get<bool>();
+    r.beside = exact(h.at("beside"));
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("the checkpoint's record of the run's inputs is incomplete (") + e.what() + ")");
+  }
+}
 
 const char* solver_identity() { return SPHFLUME_SOLVER_IDENTITY; }
 
@@ -42,18 +89,13 @@ void write_checkpoint(const std::string& path, const nlohmann::json& header_in, 
   writer.save(body);
   // Any bytes of a path or scene name survive: invalid UTF-8 is written as U+FFFD, not thrown on.
   const std::string text = header.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), payload = body.str();
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out.write(magic, sizeof(magic) - 1);
-    put(out, text);
-    put(out, checksum(text, payload));
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + tmp + " (disk full?)");
-  }
-  std::filesystem::rename(tmp, path);
+  AtomicFile file(path, true);
+  std::ofstream& out = file.out();
+  out.write(magic, sizeof(magic) - 1);
+  put(out, text);
+  put(out, checksum(text, payload));
+  out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+  file.commit();
 }
 
 Checkpoint read_checkpoint(const std::string& path) {

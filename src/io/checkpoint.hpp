@@ -1,7 +1,7 @@
 // Checkpoints of a run (`output.checkpoint_interval_s`, SIGINT/SIGTERM) and `sphflume run
 // --resume DIR`. One file, DIR/checkpoint.bin, written under a temporary name and renamed:
-// a header (JSON: format, solver identity, the scene's text, path and overrides, the run's
-// options, time and step), then the solver's state (Solver::save_state), the gauges' zero
+// a header (JSON: format, solver identity, the run's inputs: the scene's text, path and
+// overrides, the bytes of every other file it read, the run's options), then the solver's state (Solver::save_state), the gauges' zero
 // readings, the run cursor and the writer's series. Resuming rebuilds the flume from the
 // header's scene and loads the rest into it: the run continues bit for bit.
 #pragma once
@@ -11,8 +11,22 @@
 
 #include "flume/flume.hpp"
 #include "flume/simulation.hpp"
+#include "io/scene.hpp"
 
 namespace io {
+
+// Everything a run was started with, kept in its checkpoints byte for byte (text that is not
+// valid UTF-8 is stored as hex), so `--resume` rebuilds the same flume from any directory
+// whatever has happened to the scene or its trajectory file since.
+struct RunInputs {
+  std::string scene_file, scene_text;
+  std::vector<std::string> overrides;
+  SceneFiles files;  // the files the scene read besides itself (a paddle trajectory)
+  bool figures = true, frames = true;
+  std::string beside;
+};
+nlohmann::json header_of(const RunInputs& inputs);
+RunInputs inputs_of(const nlohmann::json& header);  // throws std::runtime_error if a field is missing
 
 class RunWriter;
 

@@ -23,23 +23,6 @@
 
 namespace io {
 
-AtomicTextFile::AtomicTextFile(std::string path) : path_(std::move(path)), out_(path_ + ".part") {
-  if (!out_) throw std::runtime_error("cannot write " + path_ + ".part");
-  out_.precision(9);
-}
-
-void AtomicTextFile::commit() {
-  out_.close();
-  if (!out_) throw std::runtime_error("cannot write " + path_);
-  std::filesystem::rename(path_ + ".part", path_);
-}
-
-void write_text_atomically(const std::string& path, const std::string& text) {
-  AtomicTextFile f(path);
-  f.out() << text;
-  f.commit();
-}
-
 RunWriter::RunWriter(const std::string& dir, const flume::Flume& flume, bool progress_bar)
     : dir_(dir), progress_bar_(progress_bar) {
   const auto& spec = flume.spec();
@@ -75,12 +58,22 @@ std::string frame_name(int index) {
 }
 }  // namespace
 
+template <class Write> void RunWriter::keeping_going(Write&& write) {
+  try {
+    write();
+  } catch (const WriteError& e) {
+    if (write_failure_.empty()) write_failure_ = e.what();
+  }
+}
+
 void RunWriter::on_frame(const flume::Flume& f, int index) {
-  write_vtu(dir_ + "/frames/" + frame_name(index), f.solver().fluid(), f.solver().walls(), f.solver().config().eos);
-  frame_times_.push_back(f.solver().time());  // frame k is frame_name(k): the run numbers them from 0
-  std::vector<std::pair<double, std::string>> frames;
-  for (std::size_t k = 0; k < frame_times_.size(); ++k) frames.emplace_back(frame_times_[k], frame_name(static_cast<int>(k)));
-  write_pvd(dir_ + "/frames/frames.pvd", frames);
+  keeping_going([&] {
+    write_vtu(dir_ + "/frames/" + frame_name(index), f.solver().fluid(), f.solver().walls(), f.solver().config().eos);
+    frame_times_.push_back(f.solver().time());  // frame k is frame_name(k): the run numbers them from 0
+    std::vector<std::pair<double, std::string>> frames;
+    for (std::size_t k = 0; k < frame_times_.size(); ++k) frames.emplace_back(frame_times_[k], frame_name(static_cast<int>(k)));
+    write_pvd(dir_ + "/frames/frames.pvd", frames);
+  });
 }
 
 void RunWriter::on_progress(const flume::Flume& f, double fraction, double wall_s) {
@@ -99,8 +92,9 @@ void RunWriter::on_progress(const flume::Flume& f, double fraction, double wall_
   }
 }
 
-void RunWriter::write_tables() const {
-  {
+// Each table on its own: one that cannot be written does not stop the others.
+void RunWriter::write_tables() {
+  keeping_going([&] {
     AtomicTextFile g(dir_ + "/gauges.csv");
     g.out() << "t";
     for (const auto& n : gauge_names_) g.out() << "," << n;
@@ -111,8 +105,8 @@ void RunWriter::write_tables() const {
       g.out() << "\n";
     }
     g.commit();
-  }
-  {
+  });
+  keeping_going([&] {
     AtomicTextFile e(dir_ + "/energy.csv");
     e.out() << "t,kinetic,potential,total,elastic,max_speed,wall_work\n";
     for (std::size_t r = 0; r + 7 <= energy_rows_.size(); r += 7)
@@ -120,8 +114,8 @@ void RunWriter::write_tables() const {
               << energy_rows_[r + 3] << "," << energy_rows_[r + 4] << "," << energy_rows_[r + 5] << ","
               << energy_rows_[r + 6] << "\n";
     e.commit();
-  }
-  if (!probe_names_.empty()) {
+  });
+  if (!probe_names_.empty()) keeping_going([&] {
     AtomicTextFile p(dir_ + "/probes.csv");
     p.out() << "t";
     for (const auto& n : probe_names_) p.out() << "," << n << "_u," << n << "_v," << n << "_p";
@@ -132,23 +126,28 @@ void RunWriter::write_tables() const {
       p.out() << "\n";
     }
     p.commit();
-  }
+  });
 }
 
 void RunWriter::finish() { write_tables(); }
 
+// The time series first: a checkpoint too big for the disk does not cost them.
 void RunWriter::on_checkpoint(const flume::Flume& f, const flume::RunCursor& cursor) {
-  nlohmann::json header = header_;
-  header["time_s"] = f.solver().time();
-  header["step"] = f.solver().steps();
-  write_checkpoint(checkpoint_path(), header, f, cursor, *this);
   write_tables();
+  keeping_going([&] {
+    nlohmann::json header = header_;
+    header["time_s"] = f.solver().time();
+    header["step"] = f.solver().steps();
+    write_checkpoint(checkpoint_path(), header, f, cursor, *this);
+  });
 }
 
 void RunWriter::on_failure(const flume::Flume& f) {
   if (f.solver().last_good_fluid().size() == 0) return;  // it failed before its first step
-  std::filesystem::create_directories(dir_ + "/frames");
-  write_vtu(dir_ + "/frames/last_good.vtu", f.solver().last_good_fluid(), f.solver().walls(), f.solver().config().eos);
+  keeping_going([&] {
+    std::filesystem::create_directories(dir_ + "/frames");
+    write_vtu(dir_ + "/frames/last_good.vtu", f.solver().last_good_fluid(), f.solver().walls(), f.solver().config().eos);
+  });
 }
 
 void RunWriter::save(std::ostream& out) const {

@@ -11,21 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include "flume/simulation.hpp"
+#include "io/atomic_file.hpp"
 
 namespace io {
 
-// A text file written to "<path>.part" and renamed to <path> by commit().
-class AtomicTextFile {
- public:
-  explicit AtomicTextFile(std::string path);
-  std::ofstream& out() { return out_; }
-  void commit();
- private:
-  std::string path_;
-  std::ofstream out_;
-};
-
-void write_text_atomically(const std::string& path, const std::string& text);
+using AtomicTextFile = AtomicFile;  // text: 9 significant digits
 
 // Keeps the time series in memory and writes them whole (gauges.csv, energy.csv, probes.csv
 // and the frames' .pvd index), atomically, at every checkpoint and at the end: a run killed at
@@ -43,6 +33,12 @@ class RunWriter : public flume::RunObserver {
   void on_failure(const flume::Flume&) override;
   void finish();  // writes the files and the .pvd index
 
+  // A file that could not be written (WriteError) does not end the program: the first such
+  // failure is kept here and the run stops (must_stop); the other files are still written
+  // where they can be, each whole or not at all.
+  bool must_stop() const override { return !write_failure_.empty(); }
+  const std::string& write_failure() const { return write_failure_; }
+
   // What a checkpoint records about how to rebuild the run (scene text, overrides, options).
   void set_checkpoint_header(nlohmann::json header) { header_ = std::move(header); }
   std::string checkpoint_path() const { return dir_ + "/checkpoint.bin"; }
@@ -54,7 +50,7 @@ class RunWriter : public flume::RunObserver {
   std::vector<std::vector<double>> gauge_eta;  // per gauge
 
  private:
-  void write_tables() const;
+  void write_tables();
   std::string dir_;
   bool progress_bar_;
   double last_printed_s_ = -1e9;  // wall time of the last plain progress line
@@ -63,6 +59,8 @@ class RunWriter : public flume::RunObserver {
   std::vector<double> probe_rows_;   // t, then u, v per probe, per row
   std::vector<double> frame_times_;
   nlohmann::json header_;
+  std::string write_failure_;
+  template <class Write> void keeping_going(Write&& write);  // runs write, notes a WriteError
 };
 
 // The final fluid state in id order, hashed (FNV-1a, 64 bits, over the bytes of x, y, vx, vy,

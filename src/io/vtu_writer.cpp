@@ -1,5 +1,7 @@
 #include "io/vtu_writer.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -53,10 +55,9 @@ void write_vtu(const std::string& path, const sph::FluidParticles& f, const sph:
     put(cells[1].bytes, static_cast<std::int64_t>(k + 1));
     put(cells[2].bytes, std::uint8_t{1});  // VTK_VERTEX
   }
-  const std::string tmp = path + ".tmp";
   {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+    AtomicFile file(path, true);
+    std::ofstream& out = file.out();
     std::uint64_t offset = 0;
     auto header = [&](const Array& a) {
       out << "        <DataArray type=\"" << a.type << "\" Name=\"" << a.name
@@ -83,23 +84,21 @@ void write_vtu(const std::string& path, const sph::FluidParticles& f, const sph:
     body(points);
     for (const auto& a : cells) body(a);
     out << "\n  </AppendedData>\n</VTKFile>\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+    file.commit();
   }
-  std::filesystem::rename(tmp, path);
 }
 
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& frames) {
-  const std::string tmp = path + ".tmp";
   {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+    AtomicFile file(path);
+    std::ofstream& out = file.out();
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
     out.precision(10);
     for (const auto& [t, f] : frames)
       out << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << f << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
+    file.commit();
   }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace io

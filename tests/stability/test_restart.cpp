@@ -8,7 +8,9 @@
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -74,16 +76,16 @@ Outcome stopped_and_resumed(const fs::path& dir, const std::vector<std::string>&
     flume::Flume f(spec);
     volatile std::sig_atomic_t stop = 0;
     StopAfter w(dir.string(), f, stop_after, &stop);
-    w.set_checkpoint_header({{"scene_file", scene_path}, {"scene_text", text}, {"overrides", sets},
-                             {"figures", false}, {"frames", true}});
+    w.set_checkpoint_header(io::header_of({scene_path, text, sets, {}, false, true, ""}));
     const auto r = flume::run(f, flume::schedule_of(spec), w, {}, &stop);
     BOOST_REQUIRE(r.interrupted);
     BOOST_REQUIRE(fs::exists(dir / "checkpoint.bin"));
   }
   omp_set_num_threads(threads);
   const io::Checkpoint c = io::read_checkpoint((dir / "checkpoint.bin").string());
-  BOOST_TEST(c.header.at("overrides").get<std::vector<std::string>>() == sets);
-  const auto spec = io::parse_scene(c.header.at("scene_text").get<std::string>(), scene_path, sets);
+  const io::RunInputs inputs = io::inputs_of(c.header);
+  BOOST_TEST(inputs.overrides == sets);
+  const auto spec = io::parse_scene(inputs.scene_text, scene_path, sets);
   flume::Flume f(spec);
   io::RunWriter w(dir.string(), f, false);
   flume::RunCursor cursor;
@@ -138,8 +140,7 @@ BOOST_AUTO_TEST_CASE(damaged_or_foreign_checkpoints_are_refused) {
     flume::Flume f(spec);
     volatile std::sig_atomic_t stop = 0;
     StopAfter w(tmp.string(), f, 2, &stop);
-    w.set_checkpoint_header({{"scene_file", scene_path}, {"scene_text", text}, {"overrides", std::vector<std::string>{}},
-                             {"figures", false}, {"frames", false}});
+    w.set_checkpoint_header(io::header_of({scene_path, text, {}, {}, false, false, ""}));
     flume::run(f, flume::schedule_of(spec), w, {}, &stop);
   }
   // Cut short, one byte flipped in the state or in the header: each refused by its checksum
@@ -219,5 +220,59 @@ BOOST_AUTO_TEST_CASE(the_cli_stops_on_sigterm_and_resumes) {
   BOOST_TEST(fingerprint(tmp / "full4") == fingerprint(tmp / "stopped"));
   BOOST_TEST((slurp(tmp / "full4" / "gauges.csv") == slurp(tmp / "stopped" / "gauges.csv")));
   BOOST_TEST((slurp(tmp / "full4" / "energy.csv") == slurp(tmp / "stopped" / "energy.csv")));
+  fs::remove_all(tmp);
+}
+
+// A checkpoint carries the bytes of the paddle's trajectory file: `--resume` from another
+// directory, after the scene's directory has been moved and its trajectory file edited,
+// continues the run it stopped, bit for bit.
+BOOST_AUTO_TEST_CASE(a_trajectory_run_resumes_from_anywhere_with_the_samples_it_started_with) {
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  const fs::path tmp = fs::temp_directory_path() / "sphflume_restart_trajectory";
+  fs::remove_all(tmp);
+  for (const char* d : {"a", "elsewhere", "ref"}) fs::create_directories(tmp / d);
+  auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; };
+  std::ostringstream record;
+  record << "t,x\n";
+  for (int k = 0; k <= 400; ++k) record << k * 0.01 << "," << 0.02 * std::sin(3.0 * k * 0.01) * std::min(1.0, k * 0.01) << "\n";
+  const std::string scene =
+      "[scene]\nname = \"trajectory\"\nduration_s = 3.0\nsettle_s = 0.2\n[fluid]\ndepth_m = 0.3\n"
+      "[resolution]\nparticles_per_depth = 8\n[tank]\nlength_m = 3.0\n"
+      "[wavemaker]\ntype = \"piston\"\ntrajectory_csv = \"paddle.csv\"\n"
+      "[[gauge]]\nx = 1.0\n[output]\nframe_interval_s = 0\ncheckpoint_interval_s = 0.5\n";
+  for (const char* d : {"a", "ref"}) { write(tmp / d / "scene.toml", scene); write(tmp / d / "paddle.csv", record.str()); }
+  auto sh_in = [&](const fs::path& cwd, const std::string& cmd) {
+    const int rc = std::system(("cd " + cwd.string() + " && " + cmd + " >>" + (tmp / "log.txt").string() + " 2>&1").c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  };
+  BOOST_REQUIRE(sh_in(tmp / "ref", std::string(bin) + " run scene.toml --out o --no-figures") == 0);
+  const pid_t pid = fork();
+  BOOST_REQUIRE(pid >= 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("cd " + (tmp / "a").string() + " && exec " + bin + " run scene.toml --out o --no-figures 2>/dev/null").c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(tmp / "a" / "o" / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BOOST_REQUIRE(WIFEXITED(status));
+  BOOST_REQUIRE(WEXITSTATUS(status) == 5);
+  // The scene's directory moves and its record is edited: neither may change the continuation.
+  fs::rename(tmp / "a", tmp / "moved");
+  write(tmp / "moved" / "paddle.csv", "t,x\n0,0\n1,0.05\n");
+  BOOST_TEST(sh_in(tmp / "elsewhere", std::string(bin) + " run --resume ../moved/o") == 0);
+  auto fingerprint = [&](const fs::path& dir) {
+    const std::string s = slurp(dir / "summary.json");
+    const auto k = s.find("\"state_fingerprint\"");
+    return k == std::string::npos ? std::string() : s.substr(k, 40);
+  };
+  BOOST_TEST(!fingerprint(tmp / "ref" / "o").empty());
+  BOOST_TEST(fingerprint(tmp / "moved" / "o") == fingerprint(tmp / "ref" / "o"));
+  BOOST_TEST((slurp(tmp / "moved" / "o" / "gauges.csv") == slurp(tmp / "ref" / "o" / "gauges.csv")));
   fs::remove_all(tmp);
 }

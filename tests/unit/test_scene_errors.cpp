@@ -10,6 +10,15 @@
 #include <sstream>
 #include <string>
 
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <set>
+#include <vector>
+
+#include "flume/flume.hpp"
 #include "io/scene.hpp"
 
 namespace {
@@ -109,6 +118,8 @@ const Case cases[] = {
     {"column backwards", 5, "depth_m = 0.5\ncolumn_m = [1.0, 0.5]", 6, "fluid.column_m"},
     {"minimum step above the maximum", 20, "alpha = 0.05\n[physics.time_step]\nmin_dt_s = 0.1\nmax_dt_s = 0.01", 22, "physics.time_step.min_dt_s"},
     {"negative checkpoint interval", 20, "alpha = 0.05\n[output]\ncheckpoint_interval_s = -1", 22, "output.checkpoint_interval_s"},
+    {"a run that would cost 1e15 particle-steps", 18, "sound_speed_mps = 1e7\neffects = [\"artificial_viscosity\", \"gravity\", \"lennard_jones_wall\"]", 3, "scene.duration_s"},
+    {"a cost limit below one step", 3, "duration_s = 1.0\nmax_particle_steps = 0.5", 4, "scene.max_particle_steps"},
 };
 
 // A multisine scene: lines 10-16 replace the regular wavemaker of `good`.
@@ -318,4 +329,178 @@ BOOST_AUTO_TEST_CASE(hostile_files_fail_cleanly) {
   BOOST_CHECK_THROW(io::load_scene("/nonexistent/scene.toml"), io::SceneError);
   BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"noequals"}), io::SceneError);
   BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.depth_m.x=1"}), io::SceneError);
+}
+
+// A run too costly for the default limit is refused with its estimate, and runs once the
+// user raises scene.max_particle_steps on purpose.
+BOOST_AUTO_TEST_CASE(the_cost_limit_can_be_raised_on_purpose) {
+  const std::string costly = replace_line(good, 17, "[physics]\nsound_speed_mps = 1e8");
+  try {
+    io::parse_scene(costly, "costly.toml");
+    BOOST_FAIL("a scene costing about 1e14 particle-steps was accepted");
+  } catch (const io::SceneError& e) {
+    BOOST_TEST_MESSAGE(e.what());
+    BOOST_TEST(std::string(e.what()).find("particle-steps") != std::string::npos);
+    BOOST_TEST(std::string(e.what()).find("scene.max_particle_steps") != std::string::npos);
+  }
+  const auto s = io::parse_scene(costly, "costly.toml", {"scene.max_particle_steps=1e15"});
+  const io::RunCostEstimate cost = io::estimate_run_cost(s);
+  BOOST_TEST(cost.sound_speed_mps == 1e8);
+  BOOST_TEST(cost.particle_steps() > 1e11);
+  // The estimate against the builder's count: water and walls within 5 %.
+  for (const std::string& text : {good, replace_line(good, 9, "length_m = 3.0\nbed_m = [[0.0, 0.0], [3.0, 0.3]]")}) {
+    const auto spec = io::parse_scene(text, "good.toml");
+    const flume::Flume built(spec);
+    const double particles = static_cast<double>(built.fluid_count() + built.wall_count());
+    BOOST_TEST(io::estimate_run_cost(spec).particles == particles, boost::test_tools::tolerance(0.05));
+  }
+}
+
+// A paddle record with a near-jump (20 cm in 0.1 microsecond) asks for c0 = 2e7 m/s: refused at
+// the trajectory's line, naming the paddle's speed.
+BOOST_AUTO_TEST_CASE(a_near_jump_in_a_paddle_record_is_refused_by_its_cost) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sphflume_near_jump";
+  fs::create_directories(dir);
+  std::ofstream(dir / "jump.csv") << "t,x\n0,0\n0.5,0\n0.5000001,0.2\n20,0.2\n";
+  const std::string text = replace_line(replace_line(good, 12, ""), 13, "trajectory_csv = \"jump.csv\"");
+  try {
+    io::parse_scene(replace_line(text, 16, "x = 1.0"), (dir / "jump.toml").string());
+    BOOST_FAIL("the near-jump was accepted");
+  } catch (const io::SceneError& e) {
+    BOOST_TEST_MESSAGE(e.what());
+    BOOST_TEST(e.key == "wavemaker.trajectory_csv");
+    BOOST_TEST(e.line == 13);
+    BOOST_TEST(std::string(e.what()).find("paddle's fastest motion, 2e+06 m/s") != std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+// A scene file of gigabytes is refused before it is read (the size is looked up, not read).
+BOOST_AUTO_TEST_CASE(a_huge_scene_file_is_refused_unread) {
+  namespace fs = std::filesystem;
+  const fs::path big = fs::temp_directory_path() / "sphflume_huge_scene.toml";
+  { std::ofstream(big) << good; }
+  fs::resize_file(big, 4ull << 30);  // sparse: 4 GB that take no disk
+  try {
+    io::load_scene(big.string());
+    BOOST_FAIL("a 4 GB scene file was read");
+  } catch (const io::SceneError& e) {
+    BOOST_TEST(std::string(e.what()).find("at most 16 MB") != std::string::npos, e.what());
+  }
+  fs::remove(big);
+}
+
+// NaN, +inf and -inf in every numeric value of every scene this project ships and of the
+// scenes below (which between them hold every numeric key of docs/scene-format.md): each is
+// refused as a SceneError naming that key.
+namespace {
+const char* every_key_scenes[] = {
+    // Sponge, obstacle boxes, probes, output, time step, effect parameters, bed.
+    "[scene]\nname = \"a\"\nduration_s = 2.0\nsettle_s = 0.5\nsettle_timescale_s = 0.1\n"
+    "[fluid]\ndepth_m = 0.5\ndensity_kgpm3 = 1000.0\n[resolution]\nparticles_per_depth = 8\nsmoothing_ratio = 1.2\n"
+    "[tank]\nlength_m = 6.0\nwall_height_m = 0.8\nwall_spacing_ratio = 1.0\nbed_m = [[0.0, 0.0], [6.0, 0.1]]\n"
+    "[wavemaker]\ntype = \"piston\"\nperiod_s = 1.5\nstroke_m = 0.05\nramp_periods = 2.0\n"
+    "[absorber]\ntype = \"sponge\"\nlength_m = 1.5\nstrength_per_s = 8.0\n"
+    "[[obstacle]]\nx_m = 3.0\nwidth_m = 0.5\nheight_m = 0.2\n"
+    "[[gauge]]\nx = 1.0\n[[probe]]\nx_m = 2.0\ny_m = 0.2\n"
+    "[physics]\nmach_factor = 10.0\nmax_density_deviation = 0.2\nneighbour_skin = 0.1\n"
+    "effects = [\"artificial_viscosity\", \"gravity\", \"lennard_jones_wall\"]\n"
+    "[physics.artificial_viscosity]\nalpha = 0.05\nbeta = 0.0\n[physics.gravity]\ng_mps2 = 9.81\n"
+    "[physics.lennard_jones_wall]\nstrength_m2ps2 = 20.0\n"
+    "[physics.time_step]\ncourant = 0.25\nviscous = 0.125\nforce = 0.25\nmax_dt_s = 0.01\nmin_dt_s = 1e-9\n"
+    "[output]\ngauge_interval_s = 0.02\nenergy_interval_s = 0.1\nframe_interval_s = 1.0\ncheckpoint_interval_s = 1.0\n",
+    // A structure absorber, a wave height, a polygon, a given sound speed, a spacing.
+    "[scene]\nname = \"b\"\nduration_s = 2.0\n[fluid]\ndepth_m = 0.5\n[resolution]\nspacing_m = 0.0625\n"
+    "[tank]\nlength_m = 6.0\n[wavemaker]\ntype = \"piston\"\nperiod_s = 1.5\nheight_m = 0.03\n"
+    "[absorber]\ntype = \"vertical_plates\"\nlength_m = 1.0\nspacing = 3\nstart_m = 4.5\n"
+    "[[obstacle]]\npolygon_m = [[2.0, 0.0], [3.0, 0.0], [2.5, 0.2]]\n[[gauge]]\nx = \"0.5L\"\n"
+    "[physics]\nsound_speed_mps = 20.0\n"
+    "effects = [\"laminar_viscosity\", \"density_diffusion\", \"gravity\", \"dummy_particle_walls\", \"particle_shifting\"]\n"
+    "[physics.laminar_viscosity]\nkinematic_viscosity_m2ps = 1e-6\n[physics.density_diffusion]\ndelta = 0.1\n"
+    "[physics.particle_shifting]\nA = 2.0\nsurface_threshold = 1.5\n",
+    // A multisine, a dam-break column.
+    "[scene]\nname = \"c\"\nduration_s = 2.0\n[fluid]\ndepth_m = 0.5\n[resolution]\nparticles_per_depth = 8\n"
+    "[tank]\nlength_m = 6.0\n[wavemaker]\ntype = \"piston\"\nsignal = \"multisine\"\nrepeat_s = 20.0\n"
+    "min_frequency_hz = 0.5\nmax_frequency_hz = 1.0\nheight_m = 0.01\nramp_s = 4.0\n",
+    "[scene]\nname = \"d\"\nduration_s = 1.0\n[fluid]\ndepth_m = 0.3\ncolumn_m = [0.0, 0.6]\n"
+    "[resolution]\nparticles_per_depth = 10\n[tank]\nlength_m = 1.6\n",
+};
+
+// Calls visit(path, replace) for every numeric leaf of the table: path as the scene reader
+// names it ("tank.bed_m", "gauge[0].x", "physics.time_step.courant"), replace(v) puts v there.
+void each_number(toml::table& t, const std::string& path,
+                 const std::function<void(const std::string&, const std::function<void(double)>&)>& visit) {
+  for (auto&& [key, node] : t) {
+    const std::string k = path.empty() ? std::string(key.str()) : path + "." + std::string(key.str());
+    if (node.is_number()) {
+      visit(k, [&t, name = std::string(key.str())](double v) { t.insert_or_assign(name, v); });
+    } else if (toml::table* sub = node.as_table()) {
+      each_number(*sub, k, visit);
+    } else if (toml::array* a = node.as_array()) {
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        toml::node& e = *a->get(i);
+        if (toml::table* et = e.as_table()) each_number(*et, k + "[" + std::to_string(i) + "]", visit);
+        else if (e.is_number()) visit(k, [a, i](double v) { a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(i), v); });
+        else if (toml::array* inner = e.as_array())
+          for (std::size_t j = 0; j < inner->size(); ++j)
+            if (inner->get(j)->is_number())
+              visit(k, [inner, j](double v) { inner->replace(inner->cbegin() + static_cast<std::ptrdiff_t>(j), v); });
+      }
+    }
+  }
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(nan_and_infinities_in_every_numeric_key_are_refused) {
+  namespace fs = std::filesystem;
+  const fs::path root(SPHFLUME_SOURCE_DIR);
+  std::vector<std::pair<std::string, std::string>> scenes;  // path, text
+  for (const char* dir : {"scenes", "studies", "tests/stability/scenes"})
+    for (const auto& e : fs::recursive_directory_iterator(root / dir))
+      if (e.path().extension() == ".toml") scenes.emplace_back(e.path().string(), io::read_scene_text(e.path().string()));
+  for (std::size_t k = 0; k < std::size(every_key_scenes); ++k) scenes.emplace_back("every_key_" + std::to_string(k) + ".toml", every_key_scenes[k]);
+  std::set<std::string> keys;
+  int tried = 0;
+  for (const auto& [path, text] : scenes) {
+    BOOST_TEST_CONTEXT(path) {
+      try {
+        io::parse_scene(text, path);
+      } catch (const io::SceneError& e) {
+        BOOST_FAIL("the unchanged scene does not parse: " << e.what());
+      }
+      toml::table pristine = toml::parse(text);
+      for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                               -std::numeric_limits<double>::infinity()}) {
+        toml::table t = pristine;
+        std::size_t leaves = 0;
+        each_number(t, "", [&](const std::string&, const std::function<void(double)>&) { ++leaves; });
+        for (std::size_t n = 0; n < leaves; ++n) {
+          toml::table mutated = pristine;  // a fresh copy per leaf: find the n-th leaf again in it
+          std::size_t seen = 0;
+          std::string key;
+          each_number(mutated, "", [&](const std::string& k, const std::function<void(double)>& put) {
+            if (seen++ == n) { key = k; put(bad); }
+          });
+          std::ostringstream s;
+          s << toml::toml_formatter(mutated, toml::format_flags::none);
+          ++tried;
+          keys.insert(key);
+          try {
+            io::parse_scene(s.str(), path);
+            BOOST_ERROR(key << " = " << bad << " was accepted");
+          } catch (const io::SceneError& e) {
+            BOOST_TEST(std::string(e.what()).find(key) != std::string::npos, key << " = " << bad << ": " << e.what());
+          }
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE(tried << " non-finite values in " << keys.size() << " keys of " << scenes.size() << " scenes refused");
+  for (const char* key : {"scene.duration_s", "scene.settle_s", "fluid.density_kgpm3", "tank.bed_m", "wavemaker.ramp_s",
+                          "absorber.strength_per_s", "absorber.start_m", "obstacle[0].polygon_m", "probe[0].y_m",
+                          "physics.time_step.min_dt_s", "physics.mach_factor", "output.checkpoint_interval_s",
+                          "fluid.column_m", "resolution.spacing_m", "physics.sound_speed_mps", "physics.gravity.g_mps2",
+                          "physics.particle_shifting.surface_threshold", "physics.laminar_viscosity.kinematic_viscosity_m2ps"})
+    BOOST_TEST(keys.count(key) == 1, key << " was among the keys tried");
 }

@@ -23,7 +23,12 @@ namespace io::scene {
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr std::size_t max_particles = 20'000'000;  // beyond this the run would not fit in memory
 
-inline long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
+// The node's line in the scene file; 0 for a value given by --set (parsed under the source
+// name "--set", toml_text.cpp) or a table an override created.
+inline long line_of(const toml::node& n) {
+  if (n.source().path && *n.source().path == "--set") return 0;
+  return static_cast<long>(n.source().begin.line);
+}
 
 class Reader {
  public:
@@ -156,7 +161,9 @@ struct Context {
   const std::string& file;
   Reader& top;
   std::optional<waves::LinearWave> wave;  // the regular wave, once [wavemaker] is read
-  long wavemaker_line = 0, column_line = 0, resolution_line = 0;
+  long wavemaker_line = 0, column_line = 0, resolution_line = 0, duration_line = 0, trajectory_line = 0;
+  SceneFiles* files = nullptr;  // the other files read, and copies to read them from (scene.hpp)
+  double max_particle_steps = 1e11;  // scene.max_particle_steps: the cost a scene may have (cost.cpp)
   // A required section: its reader, or an error naming the section.
   Reader section(const std::string& k) const {
     const toml::table* t = top.table(k);
@@ -183,5 +190,7 @@ void read_gauges_and_probes(Context& c, flume::FlumeSpec& s);
 void read_output(Context& c, flume::FlumeSpec& s);
 // wavemaker.cpp
 void read_wavemaker(Context& c, flume::FlumeSpec& s);
+// cost.cpp: the run's cost (particles x steps) against scene.max_particle_steps.
+void check_cost(const Context& c, const flume::FlumeSpec& s);
 
 }  // namespace io::scene

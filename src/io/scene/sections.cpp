@@ -100,6 +100,8 @@ void read_scene_section(Context& c, flume::FlumeSpec& s) {
   Reader scene = c.section("scene");
   s.name = scene.string("name", std::nullopt);
   s.duration_s = scene.number("duration_s", std::nullopt, 0, 1e6, true);
+  c.duration_line = scene.line_of_key("duration_s");
+  c.max_particle_steps = scene.number("max_particle_steps", c.max_particle_steps, 1, 1e18);
   s.preset = scene.string("preset", "thesis", preset_names());
   s.settle_s = scene.number("settle_s", s.settle_s, 0, 1e4);
   s.settle_timescale_s = scene.number("settle_timescale_s", s.settle_timescale_s, 0, 1e3, true);

@@ -72,7 +72,9 @@ toml::table parse_toml(const std::string& text, const std::string& file, const s
     refuse_bare_non_ascii(text, file, key.empty() ? 1 : 0);
   }
   try {
-    return toml::parse(text, file);
+    // An override's value is parsed under the source name "--set", so a message about it
+    // says where it came from (line_of, reader.hpp).
+    return toml::parse(text, key.empty() ? std::string_view(file) : std::string_view("--set"));
   } catch (const toml::parse_error& e) {
     throw fail(e);
   }
@@ -128,6 +130,10 @@ std::string read_scene_text(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw SceneError(path, 0, "", "not a regular file");
+  // A scene is a page of TOML; a file of gigabytes is a mistake, refused before it is read.
+  constexpr std::uintmax_t max_bytes = 16u << 20;
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > max_bytes)
+    throw SceneError(path, 0, "", "the scene file is " + std::to_string(size >> 20) + " MB; a scene is at most 16 MB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path, 0, "", "cannot open the scene file");
   std::stringstream ss;

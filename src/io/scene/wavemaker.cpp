@@ -11,8 +11,12 @@
 namespace io::scene {
 
 namespace {
-std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, const std::string& file,
-                                                        long line, const std::string& key) {
+// The bytes of the trajectory file: the copy in `files` if there is one (a checkpoint's),
+// else the file, which is then copied into `files`.
+std::string trajectory_text(const std::string& csv, SceneFiles* files, const std::string& file, long line,
+                            const std::string& key) {
+  if (files)
+    if (const auto it = files->find(csv); it != files->end()) return it->second;
   // A regular file of sensible size: a device (/dev/zero) or a huge file is refused, not read.
   constexpr std::uintmax_t max_bytes = 64u << 20;
   std::error_code ec;
@@ -20,8 +24,18 @@ std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, c
     throw SceneError(file, line, key, "trajectory file " + csv + (std::filesystem::exists(csv, ec) ? " is not a regular file" : " does not exist"));
   if (std::filesystem::file_size(csv, ec) > max_bytes)
     throw SceneError(file, line, key, "trajectory file " + csv + " is larger than 64 MB");
-  std::ifstream in(csv);
+  std::ifstream in(csv, std::ios::binary);
   if (!in) throw SceneError(file, line, key, "cannot open trajectory file " + csv);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError(file, line, key, "cannot read trajectory file " + csv);
+  if (files) (*files)[csv] = text.str();
+  return text.str();
+}
+
+std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, SceneFiles* files, const std::string& file,
+                                                        long line, const std::string& key) {
+  std::istringstream in(trajectory_text(csv, files, file, line, key));
   std::vector<std::pair<double, double>> rows;
   std::string s;
   long ln = 0;
@@ -77,7 +91,8 @@ void read_wavemaker(Context& c, flume::FlumeSpec& s) {
         if (fs::path(csv).is_relative()) csv = (fs::path(file).parent_path() / csv).string();
         for (const char* k : {"stroke_m", "height_m", "ramp_periods"})
           if (wt->contains(k)) wm.fail(k, "cannot be combined with trajectory_csv");
-        const auto rows = read_trajectory(csv, file, wm.line_of_key("trajectory_csv"), "wavemaker.trajectory_csv");
+        c.trajectory_line = wm.line_of_key("trajectory_csv");
+        const auto rows = read_trajectory(csv, c.files, file, wm.line_of_key("trajectory_csv"), "wavemaker.trajectory_csv");
         w.trajectory_csv = csv;
         for (const auto& [t, x] : rows) { w.trajectory_t.push_back(t); w.trajectory_x.push_back(x); }
         w.period_s = wm.number("period_s", 0.0, 0, 1e4);  // optional: for "L" gauges and reporting

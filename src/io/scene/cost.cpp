@@ -1,0 +1,105 @@
+// The run's cost, estimated from the scene before anything is built: particles x steps.
+// A scene whose cost is above scene.max_particle_steps is refused (a near-jump in a paddle
+// record sets c0 to 1e5 m/s and asks for 1e7 steps without a word); a user who means it
+// raises the limit. The estimate follows the builder and the time-step rule:
+//   particles: the water over the bed (or the column) at dx^2 each, plus the wall layers
+//              along the bed, the end walls, the obstacles' outlines and the structure;
+//   steps:     (settle_s + duration_s) / dt, dt = courant h / (c0 + v) (the Courant
+//              condition of sph/time_step.hpp) with v = max(sqrt(g d), paddle speed), capped at max_dt_s,
+//              plus one step per sampling instant (the solver shortens a step to land on it).
+// The viscous and force conditions and the artificial viscosity's signal speed can only
+// shorten dt, the sampling instants often fall on a step's end anyway: the two demo scenes
+// came within 10 % of their runs (docs/scene-format.md).
+#include <cstdio>
+
+#include "flume/piston.hpp"
+#include "io/scene/reader.hpp"
+#include "sph/kernels.hpp"
+
+namespace io {
+namespace scene {
+
+namespace {
+std::string shown(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+double perimeter_m(const std::vector<flume::Point>& p) {
+  double l = 0;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    l += std::hypot(p[(k + 1) % p.size()].x - p[k].x, p[(k + 1) % p.size()].y - p[k].y);
+  return l;
+}
+
+// Water, walls and structure as the builder lays them (flume_builder.cpp), to within a few %.
+double particle_estimate(const flume::FlumeSpec& s) {
+  const double dx = s.spacing_m, ws = s.wall_spacing_ratio * dx, d = s.depth_m;
+  const auto [x0, x1] = s.column_m.value_or(std::pair{0.0, s.length_m});
+  constexpr int samples = 4096;
+  double water_area = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double x = x0 + (k + 0.5) * (x1 - x0) / samples;
+    water_area += std::max(0.0, d - flume::bed_height(s.bed, x)) * (x1 - x0) / samples;
+  }
+  const double support = sph::kernel_support_ratio(s.kernel) * s.smoothing_ratio * dx;
+  const double layers = s.has<sph::DummyParticleWalls>() ? std::max(1.0, std::ceil((support - 0.5 * dx) / ws - 1e-9)) : 1.0;
+  double bed_length = 0;
+  for (std::size_t k = 1; k < s.bed.size(); ++k)
+    bed_length += std::hypot(s.bed[k].x - s.bed[k - 1].x, s.bed[k].y - s.bed[k - 1].y);
+  bed_length = std::max(bed_length, s.length_m);
+  double walls = layers * (bed_length + s.wall_height_m - flume::bed_height(s.bed, 0) + s.wall_height_m -
+                           flume::bed_height(s.bed, s.length_m)) / ws;
+  for (const auto& o : s.obstacles) walls += layers * perimeter_m(o.polygon) / ws;
+  if (s.absorber.is_structure()) {
+    const double step = s.absorber.spacing * dx, height = s.wall_height_m - flume::bed_height(s.bed, s.absorber.start_m);
+    using T = flume::AbsorberSpec::Type;
+    const double lines = s.absorber.length_m / step + 1;
+    walls += s.absorber.type == T::VerticalPlates     ? lines * height / ws
+             : s.absorber.type == T::HorizontalPlates ? (height / step) * s.absorber.length_m / ws
+                                                      : lines * height / step;
+  }
+  return water_area / (dx * dx) + walls;
+}
+}  // namespace
+
+}  // namespace scene
+
+RunCostEstimate estimate_run_cost(const flume::FlumeSpec& s) {
+  RunCostEstimate e;
+  e.paddle_speed_mps = s.wavemaker.type == flume::WavemakerSpec::Type::Piston ? flume::PistonMotion(s.wavemaker).max_speed_mps() : 0.0;
+  e.sound_speed_mps = s.sound_speed_for(e.paddle_speed_mps);
+  const double v = std::max(std::sqrt(s.g_mps2() * s.depth_m), e.paddle_speed_mps);
+  const double h = s.smoothing_ratio * s.spacing_m;
+  e.time_step_s = std::min(s.time_step.courant * h / (e.sound_speed_mps + v), s.time_step.max_dt_s);
+  e.steps = (s.settle_s + s.duration_s) / e.time_step_s;
+  for (double interval : {s.output.gauge_interval_s, s.output.energy_interval_s, s.output.frame_interval_s})
+    if (interval > 0) e.steps += s.duration_s / interval;
+  e.particles = scene::particle_estimate(s);
+  return e;
+}
+
+namespace scene {
+
+void check_cost(const Context& c, const flume::FlumeSpec& s) {
+  const RunCostEstimate e = estimate_run_cost(s);
+  const double cost = e.particle_steps(), c0 = e.sound_speed_mps, paddle = e.paddle_speed_mps;
+  if (cost <= c.max_particle_steps) return;
+  std::string why = "c0 = " + shown(c0) + " m/s";
+  if (s.sound_speed_mps) why += " (physics.sound_speed_mps)";
+  else if (paddle > std::sqrt(s.g_mps2() * s.depth_m))
+    why += " from the paddle's fastest motion, " + shown(paddle) + " m/s" +
+           (s.wavemaker.trajectory_t.empty() ? "" : " (in wavemaker.trajectory_csv: a near-jump between two samples?)");
+  // The line to change: the record that sets c0, or the duration.
+  const bool record = !s.sound_speed_mps && !s.wavemaker.trajectory_t.empty() && paddle > std::sqrt(s.g_mps2() * s.depth_m);
+  // 5e6 particle-steps/s: the solver on 2 cores (docs/performance.md, measured 2026-12-14).
+  throw SceneError(c.file, record ? c.trajectory_line : c.duration_line, record ? "wavemaker.trajectory_csv" : "scene.duration_s",
+                   "this run would cost about " + shown(cost) + " particle-steps (" + shown(e.particles) + " particles x " +
+                       shown(e.steps) + " steps of dt = " + shown(e.time_step_s) + " s; " + why + "), about " +
+                       shown(cost / 5e6 / 3600) + " hours at 5e6 particle-steps/s, above scene.max_particle_steps = " +
+                       shown(c.max_particle_steps) + "; raise that limit if this is meant");
+}
+
+}  // namespace scene
+}  // namespace io
