@@ -48,6 +48,30 @@ struct StopAfter : io::RunWriter {
   volatile std::sig_atomic_t* stop;
 };
 
+// Starts `command` (a shell command line running `sphflume run`) in the background, sends it
+// SIGTERM once `checkpoint` exists, and returns its exit code.
+int stopped_at_first_checkpoint(const std::string& command, const fs::path& checkpoint) {
+  const pid_t pid = fork();
+  BOOST_REQUIRE(pid >= 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(checkpoint) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string fingerprint_of(const fs::path& dir) {
+  const std::string s = slurp(dir / "summary.json");
+  const auto k = s.find("\"state_fingerprint\"");
+  return k == std::string::npos ? std::string() : s.substr(k, 40);
+}
+
 struct Outcome { std::string fingerprint, gauges, energy, probes; long steps; };
 
 Outcome outcome(const fs::path& dir, const flume::Flume& f, const flume::RunResult& r) {
@@ -186,22 +210,10 @@ BOOST_AUTO_TEST_CASE(the_cli_stops_on_sigterm_and_resumes) {
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   };
   // Started in the background; SIGTERM once its first scheduled checkpoint exists.
-  const pid_t pid = fork();
-  BOOST_REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string out = (tmp / "stopped").string(), log = (tmp / "stopped.log").string();
-    execl("/bin/sh", "sh", "-c", (std::string("exec ") + bin + " run " + scene_path + " --out " + out +
-                                  " --no-figures --set scene.duration_s=4 2>" + log).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(tmp / "stopped" / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  BOOST_REQUIRE(WIFEXITED(status));
-  BOOST_TEST(WEXITSTATUS(status) == 5);  // interrupted, checkpoint written
+  const std::string out = (tmp / "stopped").string(), log = (tmp / "stopped.log").string();
+  BOOST_TEST(stopped_at_first_checkpoint(std::string("exec ") + bin + " run " + scene_path + " --out " + out +
+                                             " --no-figures --set scene.duration_s=4 2>" + log,
+                                         tmp / "stopped" / "checkpoint.bin") == 5);  // interrupted, checkpoint written
   const std::string summary = slurp(tmp / "stopped" / "summary.json");
   BOOST_TEST(summary.find("\"interrupted\"") != std::string::npos);
   BOOST_TEST(summary.find("--resume") != std::string::npos);
@@ -211,13 +223,8 @@ BOOST_AUTO_TEST_CASE(the_cli_stops_on_sigterm_and_resumes) {
   BOOST_TEST(!fs::exists(tmp / "stopped" / "checkpoint.bin"));  // removed when the run completes
   BOOST_REQUIRE(sh(std::string(bin) + " run " + scene_path + " --out " + (tmp / "full4").string() +
                    " --no-figures --set scene.duration_s=4") == 0);
-  auto fingerprint = [&](const fs::path& dir) {
-    const std::string s = slurp(dir / "summary.json");
-    const auto k = s.find("\"state_fingerprint\"");
-    return k == std::string::npos ? std::string() : s.substr(k, 40);
-  };
-  BOOST_TEST(!fingerprint(tmp / "full4").empty());
-  BOOST_TEST(fingerprint(tmp / "full4") == fingerprint(tmp / "stopped"));
+  BOOST_TEST(!fingerprint_of(tmp / "full4").empty());
+  BOOST_TEST(fingerprint_of(tmp / "full4") == fingerprint_of(tmp / "stopped"));
   BOOST_TEST((slurp(tmp / "full4" / "gauges.csv") == slurp(tmp / "stopped" / "gauges.csv")));
   BOOST_TEST((slurp(tmp / "full4" / "energy.csv") == slurp(tmp / "stopped" / "energy.csv")));
   fs::remove_all(tmp);
@@ -247,32 +254,37 @@ BOOST_AUTO_TEST_CASE(a_trajectory_run_resumes_from_anywhere_with_the_samples_it_
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   };
   BOOST_REQUIRE(sh_in(tmp / "ref", std::string(bin) + " run scene.toml --out o --no-figures") == 0);
-  const pid_t pid = fork();
-  BOOST_REQUIRE(pid >= 0);
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", ("cd " + (tmp / "a").string() + " && exec " + bin + " run scene.toml --out o --no-figures 2>/dev/null").c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(tmp / "a" / "o" / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  BOOST_REQUIRE(WIFEXITED(status));
-  BOOST_REQUIRE(WEXITSTATUS(status) == 5);
+  BOOST_REQUIRE(stopped_at_first_checkpoint("cd " + (tmp / "a").string() + " && exec " + bin +
+                                                " run scene.toml --out o --no-figures 2>/dev/null",
+                                            tmp / "a" / "o" / "checkpoint.bin") == 5);
   // The scene's directory moves and its record is edited: neither may change the continuation.
   fs::rename(tmp / "a", tmp / "moved");
   write(tmp / "moved" / "paddle.csv", "t,x\n0,0\n1,0.05\n");
   BOOST_TEST(sh_in(tmp / "elsewhere", std::string(bin) + " run --resume ../moved/o") == 0);
-  auto fingerprint = [&](const fs::path& dir) {
-    const std::string s = slurp(dir / "summary.json");
-    const auto k = s.find("\"state_fingerprint\"");
-    return k == std::string::npos ? std::string() : s.substr(k, 40);
-  };
-  BOOST_TEST(!fingerprint(tmp / "ref" / "o").empty());
-  BOOST_TEST(fingerprint(tmp / "moved" / "o") == fingerprint(tmp / "ref" / "o"));
+  BOOST_TEST(!fingerprint_of(tmp / "ref" / "o").empty());
+  BOOST_TEST(fingerprint_of(tmp / "moved" / "o") == fingerprint_of(tmp / "ref" / "o"));
   BOOST_TEST((slurp(tmp / "moved" / "o" / "gauges.csv") == slurp(tmp / "ref" / "o" / "gauges.csv")));
+  fs::remove_all(tmp);
+}
+
+// Paths are bytes: a scene file and an output directory whose names are not valid UTF-8 run,
+// checkpoint, stop and resume, and summary.json is valid JSON (the names shown with U+FFFD).
+BOOST_AUTO_TEST_CASE(paths_that_are_not_utf8_run_and_resume) {
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  const fs::path tmp = fs::temp_directory_path() / "sphflume_restart_bytes\xff";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const fs::path scene = tmp / "scene\xfe.toml", out = tmp / "out\xff\xfe";
+  fs::copy_file(scene_path, scene);
+  const std::string quoted_out = "'" + out.string() + "'";
+  BOOST_REQUIRE(stopped_at_first_checkpoint(std::string("exec ") + bin + " run '" + scene.string() + "' --out " +
+                                                quoted_out + " --no-figures --set scene.duration_s=3 2>/dev/null",
+                                            out / "checkpoint.bin") == 5);
+  const int rc = std::system((std::string(bin) + " run --resume " + quoted_out + " >/dev/null 2>&1").c_str());
+  BOOST_TEST((WIFEXITED(rc) && WEXITSTATUS(rc) == 0));
+  const std::string summary = slurp(out / "summary.json");
+  BOOST_TEST(!fingerprint_of(out).empty());
+  BOOST_CHECK_NO_THROW((void)nlohmann::json::parse(summary));
   fs::remove_all(tmp);
 }
