@@ -128,7 +128,8 @@ Action add_run_command(CLI::App& app) {
       "  gauges.png/.pdf, snapshot.png/.pdf  figures (unless --no-figures)\n"
       "Every file is written whole under a temporary name and renamed. A bad scene writes\n"
       "nothing. Progress goes to stderr: a bar with ETA on a terminal, plain lines every 10 s\n"
-      "otherwise. Exit codes: 0 done, 1 unexpected error, 2 bad scene or arguments, 3 unstable\n"
+      "otherwise. Exit codes: 0 done, 1 unexpected error or a file that could not be written (the\n"
+      "run stops; summary.json says status \"write_failed\"), 2 bad scene or arguments, 3 unstable\n"
       "(summary.json says where and why), 5 interrupted (checkpoint written).");
   run->add_option("scene", args->scene, "Scene file (TOML)");
   run->add_option("--out", args->out, "Output directory");

@@ -16,6 +16,7 @@
 #include <functional>
 #include <limits>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "flume/flume.hpp"
@@ -503,4 +504,36 @@ BOOST_AUTO_TEST_CASE(nan_and_infinities_in_every_numeric_key_are_refused) {
                           "fluid.column_m", "resolution.spacing_m", "physics.sound_speed_mps", "physics.gravity.g_mps2",
                           "physics.particle_shifting.surface_threshold", "physics.laminar_viscosity.kinematic_viscosity_m2ps"})
     BOOST_TEST(keys.count(key) == 1, key << " was among the keys tried");
+}
+
+// --threads beyond the CPUs this process may use (its affinity mask, as taskset, Slurm and
+// containers set it) is capped with a warning, not run with a thousand threads waiting on two
+// cores; summary.json records the threads that ran.
+BOOST_AUTO_TEST_CASE(threads_beyond_the_affinity_mask_are_capped) {
+  namespace fs = std::filesystem;
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  const fs::path dir = fs::temp_directory_path() / "sphflume_threads_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "tiny.toml") << replace_line(good, 3, "duration_s = 0.2\nsettle_s = 0");
+  auto run = [&](const std::string& prefix, const std::string& threads) {
+    const std::string cmd = prefix + std::string(bin) + " run " + (dir / "tiny.toml").string() + " --out " +
+                            (dir / "out").string() + " --no-figures --no-frames --threads " + threads + " > " +
+                            (dir / "log.txt").string() + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    std::ifstream log(dir / "log.txt"), summary(dir / "out" / "summary.json");
+    const std::string text((std::istreambuf_iterator<char>(log)), {}), s((std::istreambuf_iterator<char>(summary)), {});
+    const auto k = s.find("\"threads\": ");
+    return std::tuple{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, text, k == std::string::npos ? -1 : std::stoi(s.substr(k + 11))};
+  };
+  const auto [rc, log, threads] = run("", "1000");
+  BOOST_TEST(rc == 0, log);
+  BOOST_TEST(log.find("--threads 1000 is more than the") != std::string::npos, log);
+  BOOST_TEST((threads >= 1 && threads < 1000));
+  const auto [rc1, log1, threads1] = run("taskset -c 0 ", "2");
+  BOOST_TEST(rc1 == 0, log1);
+  BOOST_TEST(log1.find("more than the 1 CPU(s) this process may use") != std::string::npos, log1);
+  BOOST_TEST(threads1 == 1);
+  fs::remove_all(dir);
 }

@@ -84,6 +84,12 @@ namespace scene {
 
 void check_cost(const Context& c, const flume::FlumeSpec& s) {
   const RunCostEstimate e = estimate_run_cost(s);
+  if (e.particles > static_cast<double>(max_particles)) {
+    const bool deep_bed = !s.bed.empty() && std::any_of(s.bed.begin(), s.bed.end(), [](auto p) { return p.y < 0; });
+    throw SceneError(c.file, deep_bed ? c.tank_line : c.resolution_line, deep_bed ? "tank.bed_m" : "resolution",
+                     "about " + shown(e.particles) + " particles (water, walls and structure as the builder lays them) " +
+                         "would not fit in memory (limit " + shown(static_cast<double>(max_particles)) + ")");
+  }
   const double cost = e.particle_steps(), c0 = e.sound_speed_mps, paddle = e.paddle_speed_mps;
   if (cost <= c.max_particle_steps) return;
   std::string why = "c0 = " + shown(c0) + " m/s";

@@ -161,7 +161,7 @@ struct Context {
   const std::string& file;
   Reader& top;
   std::optional<waves::LinearWave> wave;  // the regular wave, once [wavemaker] is read
-  long wavemaker_line = 0, column_line = 0, resolution_line = 0, duration_line = 0, trajectory_line = 0;
+  long wavemaker_line = 0, column_line = 0, resolution_line = 0, duration_line = 0, trajectory_line = 0, tank_line = 0;
   SceneFiles* files = nullptr;  // the other files read, and copies to read them from (scene.hpp)
   double max_particle_steps = 1e11;  // scene.max_particle_steps: the cost a scene may have (cost.cpp)
   // A required section: its reader, or an error naming the section.
@@ -190,7 +190,8 @@ void read_gauges_and_probes(Context& c, flume::FlumeSpec& s);
 void read_output(Context& c, flume::FlumeSpec& s);
 // wavemaker.cpp
 void read_wavemaker(Context& c, flume::FlumeSpec& s);
-// cost.cpp: the run's cost (particles x steps) against scene.max_particle_steps.
+// cost.cpp: the particles against max_particles and the run's cost (particles x steps)
+// against scene.max_particle_steps, once the whole scene is read.
 void check_cost(const Context& c, const flume::FlumeSpec& s);
 
 }  // namespace io::scene

@@ -164,17 +164,7 @@ void read_tank(Context& c, flume::FlumeSpec& s) {
   if (const double travel = paddle_travel_m(s); travel > 0.25 * s.length_m)
     throw SceneError(file, c.wavemaker_line, "wavemaker.stroke_m", "the paddle travel (" + std::to_string(travel) +
                      " m) exceeds a quarter of the tank length");
-  // The particles as the builder lays them, counted before anything is built: every lattice
-  // site from below the bed's lowest point (its wall layers) to the top of the walls, over
-  // the tank and its end walls. An upper bound: water, walls and structures all sit on it.
-  const double layers = 8;  // wall layers below the bed and beyond the end walls, at most
-  const double columns = s.length_m / s.spacing_m + 2 * layers, rows = (s.wall_height_m - bed_bottom_m(s)) / s.spacing_m + layers;
-  const double cells = columns * rows;
-  if (cells > static_cast<double>(max_particles))
-    throw SceneError(file, s.bed.empty() ? c.resolution_line : tank.line(), s.bed.empty() ? "resolution" : "tank.bed_m",
-                     "about " + std::to_string(static_cast<long>(cells)) + " particles would not fit in memory (limit " +
-                         std::to_string(max_particles) + "; the count is the lattice from the bed's lowest point, " +
-                         shown(bed_bottom_m(s)) + " m, to the top of the walls)");
+  c.tank_line = tank.line();
 }
 
 void read_absorber(Context& c, flume::FlumeSpec& s) {
