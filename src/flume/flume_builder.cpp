@@ -46,15 +46,6 @@ double signed_area(const std::vector<Point>& p) {
   return 0.5 * a;
 }
 
-double perimeter(const std::vector<Point>& p) {
-  double l = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const Point& u = p[k];
-    const Point& v = p[(k + 1) % p.size()];
-    l += std::hypot(v.x - u.x, v.y - u.y);
-  }
-  return l;
-}
 
 // The corner b moved by d along the unit normals n1, n2 of its two edges: b + d (n1 + n2) /
 // (1 + n1.n2) lies on both edges shifted by d.
@@ -129,18 +120,8 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     piston_ = std::make_unique<PistonMotion>(spec_.wavemaker);
 
   // How far the paddle can move back from rest: the bed must reach beyond it.
-  double travel = 0;
-  if (piston_) {
-    travel = 0.5 * spec_.wavemaker.stroke_m;
-    for (double x : spec_.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
-  }
-  // Wall layers: one line for the Lennard-Jones walls; for dummy-particle walls, enough
-  // layers (spaced ws) that a fluid particle half a spacing from the surface sees a full
-  // kernel support of wall behind it.
-  const double support = sph::kernel_support_ratio(spec_.kernel) * h;
-  const int layers = spec_.has<sph::DummyParticleWalls>()
-                         ? std::max(1, static_cast<int>(std::ceil((support - 0.5 * dx) / ws - 1e-9)))
-                         : 1;
+  const double travel = spec_.paddle_travel_m();
+  const int layers = spec_.wall_layers();
   wall_layers_ = layers;
   const double x_left = -0.5 * dx, x_right = L + 0.5 * dx;
   const double x_bed_start = x_left - travel - (layers - 1) * ws - 2 * dx;

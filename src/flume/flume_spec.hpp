@@ -29,6 +29,17 @@ inline double bed_height(const std::vector<Point>& bed, double x) {
   return bed.back().y;
 }
 
+// The length of a closed polygon's outline [m].
+inline double perimeter(const std::vector<Point>& p) {
+  double l = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Point& u = p[k];
+    const Point& v = p[(k + 1) % p.size()];
+    l += std::hypot(v.x - u.x, v.y - u.y);
+  }
+  return l;
+}
+
 // One sine of a multisine paddle signal: X_j(t) = (S_j/2) sin(2 pi t / T_j + phase_j).
 struct SineComponent {
   double period_s = 0, stroke_m = 0, phase_rad = 0;
@@ -142,6 +153,22 @@ struct FlumeSpec {
   // The reference sound speed c0: the scene's sound_speed_mps, or mach_factor x the largest
   // of the long-wave celerity sqrt(g d) and the paddle's fastest motion (weakly compressible
   // SPH, Monaghan 1994: a Mach number of 0.1 keeps density variations near 1 %).
+  // How far the paddle's face travels back from x = 0 [m]: half the stroke, or a trajectory's
+  // largest excursion (0 without a paddle).
+  double paddle_travel_m() const {
+    if (wavemaker.type != WavemakerSpec::Type::Piston) return 0.0;
+    double travel = 0.5 * wavemaker.stroke_m;
+    for (double x : wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
+    return travel;
+  }
+  // Wall-particle layers behind every solid surface: one line for the Lennard-Jones walls; for
+  // dummy-particle walls enough layers (spaced wall_spacing_ratio dx) that a fluid particle
+  // half a spacing from the surface sees a full kernel support of wall behind it.
+  int wall_layers() const {
+    const double dx = spacing_m, ws = wall_spacing_ratio * dx;
+    const double support = sph::kernel_support_ratio(kernel) * (smoothing_ratio * dx);
+    return has<sph::DummyParticleWalls>() ? std::max(1, static_cast<int>(std::ceil((support - 0.5 * dx) / ws - 1e-9))) : 1;
+  }
   double sound_speed_for(double paddle_speed_mps) const {
     return sound_speed_mps ? *sound_speed_mps : mach_factor * std::max(std::sqrt(g_mps2() * depth_m), paddle_speed_mps);
   }

@@ -48,6 +48,13 @@ struct StopAfter : io::RunWriter {
   volatile std::sig_atomic_t* stop;
 };
 
+// The sphflume executable under test (ctest sets SPHFLUME_BIN).
+std::string sphflume_bin() {
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  return bin;
+}
+
 // Starts `command` (a shell command line running `sphflume run`) in the background, sends it
 // SIGTERM once `checkpoint` exists, and returns its exit code.
 int stopped_at_first_checkpoint(const std::string& command, const fs::path& checkpoint) {
@@ -200,8 +207,7 @@ BOOST_AUTO_TEST_CASE(damaged_or_foreign_checkpoints_are_refused) {
 }
 
 BOOST_AUTO_TEST_CASE(the_cli_stops_on_sigterm_and_resumes) {
-  const char* bin = std::getenv("SPHFLUME_BIN");
-  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  const std::string bin = sphflume_bin();
   const fs::path tmp = fs::temp_directory_path() / "sphflume_restart_cli";
   fs::remove_all(tmp);
   fs::create_directories(tmp);
@@ -234,8 +240,7 @@ BOOST_AUTO_TEST_CASE(the_cli_stops_on_sigterm_and_resumes) {
 // directory, after the scene's directory has been moved and its trajectory file edited,
 // continues the run it stopped, bit for bit.
 BOOST_AUTO_TEST_CASE(a_trajectory_run_resumes_from_anywhere_with_the_samples_it_started_with) {
-  const char* bin = std::getenv("SPHFLUME_BIN");
-  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  const std::string bin = sphflume_bin();
   const fs::path tmp = fs::temp_directory_path() / "sphflume_restart_trajectory";
   fs::remove_all(tmp);
   for (const char* d : {"a", "elsewhere", "ref"}) fs::create_directories(tmp / d);
@@ -270,8 +275,7 @@ BOOST_AUTO_TEST_CASE(a_trajectory_run_resumes_from_anywhere_with_the_samples_it_
 // Paths are bytes: a scene file and an output directory whose names are not valid UTF-8 run,
 // checkpoint, stop and resume, and summary.json is valid JSON (the names shown with U+FFFD).
 BOOST_AUTO_TEST_CASE(paths_that_are_not_utf8_run_and_resume) {
-  const char* bin = std::getenv("SPHFLUME_BIN");
-  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set (ctest sets it)");
+  const std::string bin = sphflume_bin();
   const fs::path tmp = fs::temp_directory_path() / "sphflume_restart_bytes\xff";
   fs::remove_all(tmp);
   fs::create_directories(tmp);
@@ -285,6 +289,6 @@ BOOST_AUTO_TEST_CASE(paths_that_are_not_utf8_run_and_resume) {
   BOOST_TEST((WIFEXITED(rc) && WEXITSTATUS(rc) == 0));
   const std::string summary = slurp(out / "summary.json");
   BOOST_TEST(!fingerprint_of(out).empty());
-  BOOST_CHECK_NO_THROW((void)nlohmann::json::parse(summary));
+  BOOST_TEST(nlohmann::json::accept(summary));  // valid JSON
   fs::remove_all(tmp);
 }

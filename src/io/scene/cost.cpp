@@ -14,24 +14,13 @@
 
 #include "flume/piston.hpp"
 #include "io/scene/reader.hpp"
-#include "sph/kernels.hpp"
 
 namespace io {
 namespace scene {
 
 namespace {
-std::string shown(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
-
-double perimeter_m(const std::vector<flume::Point>& p) {
-  double l = 0;
-  for (std::size_t k = 0; k < p.size(); ++k)
-    l += std::hypot(p[(k + 1) % p.size()].x - p[k].x, p[(k + 1) % p.size()].y - p[k].y);
-  return l;
-}
+// Three significant digits: an estimate.
+std::string brief(double v) { return shown(v, 3); }
 
 // Water, walls and structure as the builder lays them (flume_builder.cpp), to within a few %.
 double particle_estimate(const flume::FlumeSpec& s) {
@@ -43,15 +32,14 @@ double particle_estimate(const flume::FlumeSpec& s) {
     const double x = x0 + (k + 0.5) * (x1 - x0) / samples;
     water_area += std::max(0.0, d - flume::bed_height(s.bed, x)) * (x1 - x0) / samples;
   }
-  const double support = sph::kernel_support_ratio(s.kernel) * s.smoothing_ratio * dx;
-  const double layers = s.has<sph::DummyParticleWalls>() ? std::max(1.0, std::ceil((support - 0.5 * dx) / ws - 1e-9)) : 1.0;
+  const double layers = s.wall_layers();
   double bed_length = 0;
   for (std::size_t k = 1; k < s.bed.size(); ++k)
     bed_length += std::hypot(s.bed[k].x - s.bed[k - 1].x, s.bed[k].y - s.bed[k - 1].y);
   bed_length = std::max(bed_length, s.length_m);
   double walls = layers * (bed_length + s.wall_height_m - flume::bed_height(s.bed, 0) + s.wall_height_m -
                            flume::bed_height(s.bed, s.length_m)) / ws;
-  for (const auto& o : s.obstacles) walls += layers * perimeter_m(o.polygon) / ws;
+  for (const auto& o : s.obstacles) walls += layers * flume::perimeter(o.polygon) / ws;
   if (s.absorber.is_structure()) {
     const double step = s.absorber.spacing * dx, height = s.wall_height_m - flume::bed_height(s.bed, s.absorber.start_m);
     using T = flume::AbsorberSpec::Type;
@@ -87,24 +75,24 @@ void check_cost(const Context& c, const flume::FlumeSpec& s) {
   if (e.particles > static_cast<double>(max_particles)) {
     const bool deep_bed = !s.bed.empty() && std::any_of(s.bed.begin(), s.bed.end(), [](auto p) { return p.y < 0; });
     throw SceneError(c.file, deep_bed ? c.tank_line : c.resolution_line, deep_bed ? "tank.bed_m" : "resolution",
-                     "about " + shown(e.particles) + " particles (water, walls and structure as the builder lays them) " +
-                         "would not fit in memory (limit " + shown(static_cast<double>(max_particles)) + ")");
+                     "about " + brief(e.particles) + " particles (water, walls and structure as the builder lays them) " +
+                         "would not fit in memory (limit " + brief(static_cast<double>(max_particles)) + ")");
   }
   const double cost = e.particle_steps(), c0 = e.sound_speed_mps, paddle = e.paddle_speed_mps;
   if (cost <= c.max_particle_steps) return;
-  std::string why = "c0 = " + shown(c0) + " m/s";
+  std::string why = "c0 = " + brief(c0) + " m/s";
   if (s.sound_speed_mps) why += " (physics.sound_speed_mps)";
   else if (paddle > std::sqrt(s.g_mps2() * s.depth_m))
-    why += " from the paddle's fastest motion, " + shown(paddle) + " m/s" +
+    why += " from the paddle's fastest motion, " + brief(paddle) + " m/s" +
            (s.wavemaker.trajectory_t.empty() ? "" : " (in wavemaker.trajectory_csv: a near-jump between two samples?)");
   // The line to change: the record that sets c0, or the duration.
   const bool record = !s.sound_speed_mps && !s.wavemaker.trajectory_t.empty() && paddle > std::sqrt(s.g_mps2() * s.depth_m);
   // 5e6 particle-steps/s: the solver on 2 cores (docs/performance.md, measured 2026-12-14).
   throw SceneError(c.file, record ? c.trajectory_line : c.duration_line, record ? "wavemaker.trajectory_csv" : "scene.duration_s",
-                   "this run would cost about " + shown(cost) + " particle-steps (" + shown(e.particles) + " particles x " +
-                       shown(e.steps) + " steps of dt = " + shown(e.time_step_s) + " s; " + why + "), about " +
-                       shown(cost / 5e6 / 3600) + " hours at 5e6 particle-steps/s, above scene.max_particle_steps = " +
-                       shown(c.max_particle_steps) + "; raise that limit if this is meant");
+                   "this run would cost about " + brief(cost) + " particle-steps (" + brief(e.particles) + " particles x " +
+                       brief(e.steps) + " steps of dt = " + brief(e.time_step_s) + " s; " + why + "), about " +
+                       brief(cost / 5e6 / 3600) + " hours at 5e6 particle-steps/s, above scene.max_particle_steps = " +
+                       brief(c.max_particle_steps) + "; raise that limit if this is meant");
 }
 
 }  // namespace scene

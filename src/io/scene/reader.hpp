@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <set>
@@ -25,6 +26,13 @@ constexpr std::size_t max_particles = 20'000'000;  // beyond this the run would 
 
 // The node's line in the scene file; 0 for a value given by --set (parsed under the source
 // name "--set", toml_text.cpp) or a table an override created.
+// A number for a message: %g, so 1e-12 does not print as 0.000000.
+inline std::string shown(double v, int digits = 6) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
 inline long line_of(const toml::node& n) {
   if (n.source().path && *n.source().path == "--set") return 0;
   return static_cast<long>(n.source().begin.line);

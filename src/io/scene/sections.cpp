@@ -32,20 +32,6 @@ double parse_gauge_x(const toml::node& n, const std::string& file, const std::st
   if (!wave) throw SceneError(file, line_of(n), key, "wavelengths need a wavemaker with a period_s");
   return f * wave->wavelength_m;
 }
-// A number for a message: %g, so 1e-12 does not print as 0.000000.
-std::string shown(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
-// How far the paddle's face travels from x = 0 [m] (half the stroke; a trajectory's largest excursion).
-double paddle_travel_m(const flume::FlumeSpec& s) {
-  if (s.wavemaker.type != flume::WavemakerSpec::Type::Piston) return 0.0;
-  double travel = 0.5 * s.wavemaker.stroke_m;
-  for (double x : s.wavemaker.trajectory_x) travel = std::max(travel, std::abs(x));
-  return travel;
-}
 
 // The lowest point of the bed (0 for a flat bed).
 double bed_bottom_m(const flume::FlumeSpec& s) {
@@ -161,7 +147,7 @@ void read_tank(Context& c, flume::FlumeSpec& s) {
     if (s.column_m->second - s.column_m->first < 2 * s.spacing_m)
       throw SceneError(file, c.column_line, "fluid.column_m", "the column must be at least two particle spacings wide");
   }
-  if (const double travel = paddle_travel_m(s); travel > 0.25 * s.length_m)
+  if (const double travel = s.paddle_travel_m(); travel > 0.25 * s.length_m)
     throw SceneError(file, c.wavemaker_line, "wavemaker.stroke_m", "the paddle travel (" + std::to_string(travel) +
                      " m) exceeds a quarter of the tank length");
   c.tank_line = tank.line();
@@ -233,7 +219,7 @@ void read_obstacles(Context& c, flume::FlumeSpec& s) {
       for (const auto& p : ob.polygon) { minx = std::min(minx, p.x); maxx = std::max(maxx, p.x); }
       if (maxx - minx < 2 * s.spacing_m)
         throw SceneError(file, o.line(), o.full("width_m"), "the obstacle is narrower than two particle spacings");
-      if (const double reach = paddle_travel_m(s) + 2 * s.spacing_m; minx <= reach)
+      if (const double reach = s.paddle_travel_m() + 2 * s.spacing_m; minx <= reach)
         o.fail(shape_key, "the obstacle reaches into the paddle's travel (x <= " + shown(reach) +
                               " m: half the stroke and two spacings)");
       for (const auto& prev : s.obstacles) {
