@@ -31,11 +31,18 @@ struct BenchArgs {
 
 struct Measure { double steps_per_s, particle_steps_per_s, pairs_per_s, bytes_per_particle; std::size_t particles; };
 
-using Variant = std::function<void(flume::FlumeSpec&)>;
+// A variant of the measured scene: a change to its spec, or a preset (scenes/demo.toml, the
+// same flume as the default scene, with scene.preset set: the preset exactly as a scene gets it).
+struct Variant {
+  std::function<void(flume::FlumeSpec&)> change;
+  std::string preset;
+};
 
 Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}, int repeats = 0) {
-  flume::FlumeSpec spec = io::load_scene(a.scene, {"resolution.particles_per_depth=" + std::to_string(rows)});
-  if (variant) variant(spec);
+  std::vector<std::string> sets{"resolution.particles_per_depth=" + std::to_string(rows)};
+  if (!variant.preset.empty()) sets.push_back("scene.preset=\"" + variant.preset + "\"");
+  flume::FlumeSpec spec = io::load_scene(variant.preset.empty() ? a.scene : "scenes/demo.toml", sets);
+  if (variant.change) variant.change(spec);
   omp_set_num_threads(threads);
   Measure best{0, 0, 0, 0, 0};
   for (int r = 0; r < (repeats > 0 ? repeats : a.repeats); ++r) {
@@ -87,31 +94,25 @@ Action add_bench_command(CLI::App& app) {
       }
     // Cost of each optional effect, at the first size and the largest thread count.
     const int rows = a->rows.front(), th = a->threads.back();
-    struct Named { const char* name; Variant change; };
+    struct Named { const char* name; Variant variant; };
     const std::vector<Named> variants{
-        {"thesis preset (baseline)", {}},
-        {"without artificial_viscosity", [](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); }},
-        {"with energy equation", [](flume::FlumeSpec& s) { s.effects.set(sph::EnergyEquation{}); }},
-        {"without gravity", [](flume::FlumeSpec& s) { s.effects.reset<sph::Gravity>(); }},
-        {"gaussian kernel instead of cubic spline", [](flume::FlumeSpec& s) { s.kernel = sph::KernelType::Gaussian; }},
-        {"wendland_c2 kernel instead of cubic spline", [](flume::FlumeSpec& s) { s.kernel = sph::KernelType::WendlandC2; }},
-        {"laminar instead of artificial viscosity", [](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::LaminarViscosity{}); }},
-        {"with density diffusion (fourtakas)", [](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{}); }},
-        {"with density diffusion (molteni_colagrossi)", [](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{.variant = sph::DensityDiffusion::Variant::MolteniColagrossi}); }},
-        {"symplectic integrator instead of leap-frog", [](flume::FlumeSpec& s) { s.integrator = sph::Integrator::Symplectic; }},
-        {"dummy-particle walls (Adami 2012) instead of Lennard-Jones", [](flume::FlumeSpec& s) { s.effects.reset<sph::LennardJonesWall>(); s.effects.set(sph::DummyParticleWalls{}); }},
-        {"with delta-SPH (renormalised gradient)", [](flume::FlumeSpec& s) { s.effects.set(sph::DeltaSph{}); }},
-        {"with the Riemann dissipation instead of artificial viscosity", [](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::RiemannDissipation{}); }},
-        {"with delta-plus particle shifting", [](flume::FlumeSpec& s) { s.effects.set(sph::DeltaPlusShifting{}); }},
-        {"modern preset (Wendland h = 2 dx, laminar, Fourtakas, dummy walls)", [](flume::FlumeSpec& s) {
-           s.kernel = sph::KernelType::WendlandC2; s.smoothing_ratio = 2.0; s.effects.reset<sph::ArtificialViscosity>();
-           s.effects.set(sph::LaminarViscosity{}); s.effects.set(sph::DensityDiffusion{}); s.effects.reset<sph::LennardJonesWall>();
-           s.effects.set(sph::DummyParticleWalls{}); s.arrangement = flume::FlumeSpec::Arrangement::Square; }},
-        {"low_dissipation preset (Wendland h = 2.5 dx, laminar, delta-SPH, dummy walls)", [](flume::FlumeSpec& s) {
-           s.kernel = sph::KernelType::WendlandC2; s.smoothing_ratio = 2.5; s.effects.reset<sph::ArtificialViscosity>();
-           s.effects.set(sph::LaminarViscosity{}); s.effects.set(sph::DeltaSph{}); s.effects.reset<sph::LennardJonesWall>();
-           s.effects.set(sph::DummyParticleWalls{}); s.arrangement = flume::FlumeSpec::Arrangement::Square; }},
-        {"with a sponge layer over the last 5 m", [](flume::FlumeSpec& s) { s.absorber = {flume::AbsorberSpec::Type::Sponge, 5.0, 6.28}; }},
+        {"thesis preset (baseline)", {{}, ""}},
+        {"without artificial_viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); }, ""}},
+        {"with energy equation", {[](flume::FlumeSpec& s) { s.effects.set(sph::EnergyEquation{}); }, ""}},
+        {"without gravity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::Gravity>(); }, ""}},
+        {"gaussian kernel instead of cubic spline", {[](flume::FlumeSpec& s) { s.kernel = sph::KernelType::Gaussian; }, ""}},
+        {"wendland_c2 kernel instead of cubic spline", {[](flume::FlumeSpec& s) { s.kernel = sph::KernelType::WendlandC2; }, ""}},
+        {"laminar instead of artificial viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::LaminarViscosity{}); }, ""}},
+        {"with density diffusion (fourtakas)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{}); }, ""}},
+        {"with density diffusion (molteni_colagrossi)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{.variant = sph::DensityDiffusion::Variant::MolteniColagrossi}); }, ""}},
+        {"symplectic integrator instead of leap-frog", {[](flume::FlumeSpec& s) { s.integrator = sph::Integrator::Symplectic; }, ""}},
+        {"dummy-particle walls (Adami 2012) instead of Lennard-Jones", {[](flume::FlumeSpec& s) { s.effects.reset<sph::LennardJonesWall>(); s.effects.set(sph::DummyParticleWalls{}); }, ""}},
+        {"with delta-SPH (renormalised gradient)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DeltaSph{}); }, ""}},
+        {"with the Riemann dissipation instead of artificial viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::RiemannDissipation{}); }, ""}},
+        {"with delta-plus particle shifting", {[](flume::FlumeSpec& s) { s.effects.set(sph::DeltaPlusShifting{}); }, ""}},
+        {"modern preset", {{}, "modern"}},
+        {"fourtakas preset (the production preset until 2026-12-17)", {{}, "fourtakas"}},
+        {"with a sponge layer over the last 5 m", {[](flume::FlumeSpec& s) { s.absorber = {flume::AbsorberSpec::Type::Sponge, 5.0, 6.28}; }, ""}},
     };
     std::printf("\nCost of each optional effect (%d particles per depth, %d threads): time per step relative to the baseline\n", rows, th);
     out["effects"] = nlohmann::json::array();
@@ -120,7 +121,7 @@ Action add_bench_command(CLI::App& app) {
     std::vector<double> best(variants.size(), 0.0);
     for (int r = 0; r < a->repeats; ++r)
       for (std::size_t k = 0; k < variants.size(); ++k)
-        best[k] = std::max(best[k], measure(*a, rows, th, variants[k].change, 1).steps_per_s);
+        best[k] = std::max(best[k], measure(*a, rows, th, variants[k].variant, 1).steps_per_s);
     const double base = 1.0 / best[0];
     for (std::size_t k = 0; k < variants.size(); ++k) {
       const auto& v = variants[k];

@@ -56,7 +56,8 @@ Point miter_offset(const Point& b, double n1x, double n1y, double n2x, double n2
   return {b.x + s * (n1x + n2x), b.y + s * (n1y + n2y)};
 }
 
-// Moves each edge of a counter-clockwise polygon inward by d and intersects neighbours.
+// Moves each edge of a counter-clockwise polygon inward by d (outward for d < 0) and intersects
+// neighbours.
 std::vector<Point> inset_polygon(std::vector<Point> p, double d) {
   if (signed_area(p) < 0) std::reverse(p.begin(), p.end());
   const std::size_t n = p.size();
@@ -218,8 +219,11 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
                 std::max(top, d) + 2 * d + 4 * h};
 
   // Water: a lattice filling [0, L] x [bed, d] (or the column's [x0, x1] x [bed, d]), staggered
-  // rows shifted by dx/2, kept where it is at least 0.75 dx from every wall particle and
-  // outside every obstacle.
+  // rows shifted by dx/2, kept where it is at least 0.75 dx from every wall particle and at
+  // least 0.45 dx outside every obstacle's face. (An obstacle's face need not lie on the lattice:
+  // with the face at 2.1 m and dx = 0.4/15 m a point 0.25 dx from it was 0.75 dx from its first
+  // layer, kept by rounding, and the settling pushed it through the foot into the solid. Faces
+  // that do lie on the lattice leave their points 0.5 dx away, kept.)
   sph::NeighbourGrid wall_grid(cfg.domain.xmin, cfg.domain.ymin, cfg.domain.xmax, cfg.domain.ymax, dx);
   std::vector<std::uint32_t> perm;
   wall_grid.sort(walls.x.data(), walls.y.data(), walls.size(), perm);
@@ -227,6 +231,8 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   for (std::size_t k = 0; k < perm.size(); ++k) { wx[k] = walls.x[perm[k]]; wy[k] = walls.y[perm[k]]; }
   const bool staggered = spec_.arrangement == FlumeSpec::Arrangement::Staggered;
   const double min_gap2 = 0.75 * 0.75 * dx * dx;
+  std::vector<std::vector<Point>> keep_out;  // each obstacle grown by 0.45 dx
+  for (const ObstacleSpec& o : spec_.obstacles) keep_out.push_back(inset_polygon(o.polygon, -0.45 * dx));
   std::vector<Point> water;
   double ymin_bed = 0;
   for (const Point& p : spec_.bed) ymin_bed = std::min(ymin_bed, p.y);
@@ -241,7 +247,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
       if (x > x_last + 1e-9 * dx) break;
       if (y <= bed_height(spec_.bed, x)) continue;
       bool blocked = false;
-      for (const auto& s : spec_.obstacles) blocked = blocked || point_in_polygon(s.polygon, x, y);
+      for (const auto& s : keep_out) blocked = blocked || point_in_polygon(s, x, y);
       if (blocked) continue;
       wall_grid.for_each_candidate_range(x, y, [&](std::uint32_t b, std::uint32_t e) {
         for (std::uint32_t k = b; k < e && !blocked; ++k) {

@@ -23,12 +23,12 @@ struct Config {
   std::vector<std::string> sets;
 };
 const Config modern{"modern preset", "modern", {"scene.preset=\"modern\""}};
-const Config candidate{"low_dissipation preset (candidate: delta-SPH, h = 2.5 dx)", "low_dissipation",
-                       {"scene.preset=\"low_dissipation\""}};
+const Config fourtakas{"fourtakas preset (production until 2026-12-17: Fourtakas diffusion, h = 2 dx)", "fourtakas",
+                       {"scene.preset=\"fourtakas\""}};
 const Config thesis{"thesis preset", "thesis", {"scene.preset=\"thesis\""}};
 const Config viscous{"Monaghan-Cleary viscosity, nu = 5e-3 m^2/s", "viscous (M-C)",
                      {"scene.preset=\"modern\"",
-                      "physics.effects=[\"monaghan_cleary_viscosity\", \"density_diffusion\", \"gravity\", \"dummy_particle_walls\"]",
+                      "physics.effects=[\"monaghan_cleary_viscosity\", \"delta_sph\", \"gravity\", \"dummy_particle_walls\"]",
                       "physics.monaghan_cleary_viscosity.kinematic_viscosity_m2ps=5e-3"}};
 const Config viscous_morris{"Morris viscosity, nu = 5e-3 m^2/s", "viscous (Morris)",
                             {"scene.preset=\"modern\"", "physics.laminar_viscosity.kinematic_viscosity_m2ps=5e-3"}};
@@ -39,10 +39,10 @@ struct Row {
 };
 
 std::vector<Row> rows_of(Form form) {
-  std::vector<Row> r{{&modern, 10}, {&modern, 20}, {&candidate, 10}, {&viscous, 10}, {&viscous_morris, 10}, {&thesis, 10}};
+  std::vector<Row> r{{&modern, 10}, {&modern, 20}, {&fourtakas, 10}, {&viscous, 10}, {&viscous_morris, 10}, {&thesis, 10}};
   if (form == Form::quick) return r;
   r.push_back({&viscous, 20});
-  r.push_back({&candidate, 20});
+  r.push_back({&fourtakas, 20});
   if (form == Form::full)
     for (Row x : {Row{&modern, 40}, Row{&thesis, 20}, Row{&viscous_morris, 20}}) r.push_back(x);
   return r;
@@ -120,7 +120,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   }
 
   // Findings: the rate against Lamb's and its convergence with resolution, per preset.
-  for (const Config* c : {&modern, &candidate, &thesis}) {
+  for (const Config* c : {&modern, &fourtakas, &thesis}) {
     std::ostringstream f;
     f.precision(3);
     f << c->label << ": amplitude decay rate";
@@ -141,7 +141,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   io::Panel rate{"Amplitude decay rate against resolution", "particles per depth", "decay rate [1/s]",
                  {"set logscale xy", "set key top right", "set xrange [8:50]"}};
   std::size_t colour = 0;
-  for (const Config* c : {&modern, &candidate, &thesis, &viscous, &viscous_morris}) {
+  for (const Config* c : {&modern, &fourtakas, &thesis, &viscous, &viscous_morris}) {
     io::Series s{c->label, std::string("linespoints pt 7 ps 1.2 lw 2 lc rgb '") + io::house_colour(colour) + "'"};
     for (std::size_t k = 0; k < rows.size(); ++k)
       if (rows[k].config == c && dmp[k].ok) s.add(rows[k].per_depth, dmp[k].fit.rate_per_s);
@@ -155,7 +155,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   rate.curves.push_back(io::reference_curve(fixed(one_percent, 5), "1 % per wavelength (progressive)"));
   const double a = res.front().spec.initial_wave.amplitude_m;
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (!res[k].run.health.ok || rows[k].config == &thesis || rows[k].config == &candidate) continue;
+    if (!res[k].run.health.ok || rows[k].config == &thesis || rows[k].config == &fourtakas) continue;
     io::Series s{res[k].c.label, std::string("lines lw 1.5 lc rgb '") + io::house_colour(k + 3) + "'"};
     for (std::size_t i = 0; i < res[k].t.size(); ++i) s.add(res[k].t[i] / th.period_s, -res[k].eta[0][i] / a);
     record.series.push_back(s);
@@ -186,8 +186,8 @@ void run(const StudyContext& ctx, StudyOutput& out) {
         << std::lround(res[k].run.wall_time_s) << " & " << dmp[k].equivalent_decay_percent_per_L << " \\\\\n";
   tex << "\\bottomrule\\end{tabular}\n\\caption{Damping of the standing wave: the fitted rate, its ratio to the "
          "viscous rate of linear theory, the frequency error, the run's wall time and the equivalent decay per "
-         "wavelength. Modern: " << tex_escape(io::preset_description("modern")) << " Low\\_dissipation: "
-      << tex_escape(io::preset_description("low_dissipation")) << " Viscous: the modern preset with $\\nu = 5\\times10^{-3}$~m$^2$/s, where the viscous rate "
+         "wavelength. Modern: " << tex_escape(io::preset_description("modern")) << " Fourtakas: "
+      << tex_escape(io::preset_description("fourtakas")) << " Viscous: the modern preset with $\\nu = 5\\times10^{-3}$~m$^2$/s, where the viscous rate "
          "dominates (the meter's check), in the Monaghan-Cleary form (M-C) and in Morris's.}\n\\end{table}\n";
 }
 

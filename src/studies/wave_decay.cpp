@@ -1,5 +1,6 @@
 // The wave-decay study: how fast regular waves lose height along a long flat
-// flume, for the thesis preset, the modern preset and the low_dissipation candidate, at three resolutions;
+// flume, for the thesis preset, the modern preset and the earlier production preset (fourtakas), at three
+// resolutions;
 // what each costs. Base scenes: studies/wave-decay/base.toml (13 L, gauges 1L..10L) and
 // quick.toml (7 L, gauges 1L..4L) for the quick and standard forms (the standard form is the
 // 7 L flume at 10 and 14 per depth; the full form the 13 L flume at 10, 14 and 20). Short
@@ -25,7 +26,7 @@ struct Config { std::string label, short_label; std::vector<std::string> sets; }
 const std::vector<Config> configs{
     {"thesis preset", "thesis", {"scene.preset=\"thesis\""}},
     {"modern preset", "modern", {"scene.preset=\"modern\""}},
-    {"low_dissipation preset (candidate)", "low dissipation", {"scene.preset=\"low_dissipation\""}},
+    {"fourtakas preset (production until 2026-12-17)", "fourtakas", {"scene.preset=\"fourtakas\""}},
 };
 
 using Decay = flume::WaveDecay;
@@ -59,7 +60,7 @@ Decay analyse(const CaseResult& r) {
   return flume::wave_decay(r.spec, r.t, r.eta);
 }
 
-// Colour families per configuration (blues: thesis; reds: modern; purples: the candidate),
+// Colour families per configuration (blues: thesis; reds: modern; purples: the fourtakas preset),
 // darker = finer; the short waves in greens.
 std::string colour(const Row& row, int finest) {
   static const char* family[4][3] = {{"#9fc3ff", "#4f8fef", "#1f4f9f"}, {"#ffb090", "#f07040", "#b03000"},
@@ -211,7 +212,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   tex << "\\bottomrule\\end{tabular}\n\\caption{Wave decay, its goal, height at one wavelength and celerity error "
          "for each configuration and resolution (particles per depth). Thesis: " << tex_escape(io::preset_description("thesis"))
       << " Modern: " << tex_escape(io::preset_description("modern"))
-      << " Low dissipation: " << tex_escape(io::preset_description("low_dissipation")) << "}\n\\end{table}\n";
+      << " Fourtakas: " << tex_escape(io::preset_description("fourtakas")) << "}\n\\end{table}\n";
   declare_figures(out, res, dec, rows);
   out.preview("wave-decay", "The wave-decay study's base scene as built: gauges every half wavelength.");
 }

@@ -2,12 +2,14 @@
 // (second mode, kh = 0.98, ten periods) at 10 particles per depth with the modern preset, and
 // with a viscosity of 5e-3 m^2/s in each of the two viscous forms. Known answers: the
 // frequency of linear theory (within 2 % at this resolution, the wave-decay study's celerity
-// bound; measured +0.9 %); the rate a viscosity adds to the scheme's own is Lamb's 2 nu k^2
+// bound; measured +0.5 %); the rate a viscosity adds to the scheme's own is Lamb's 2 nu k^2
 // for the Monaghan-Cleary form and half of it for Morris's (whose dissipation mu |grad v|^2 is
 // half of 2 mu e:e in irrotational flow), each within 20 % of Lamb's rate (at this resolution
-// the scheme's own rate, subtracted, is 66 % of Lamb's and not exactly additive; the study
-// checks 10 % at 20 per depth). The scheme's own damping is bounded just above its measured
-// level (equivalent to 5.2 % per wavelength of a progressive wave, measured 2026-12-16): 6 %.
+// the scheme's own rate, subtracted, is small against Lamb's but not exactly additive; the
+// study checks 10 % at 20 per depth). The scheme's own damping (equivalent to 0.2 % per
+// wavelength of a progressive wave, measured 2026-12-17, rate 0.00095 +- 0.00052 1/s) is
+// bounded by the scheme's goal at 20 particles per depth, 1 % per wavelength, and must stay
+// positive (a standing wave that grows gains energy from nowhere).
 #define BOOST_TEST_MODULE dissipation_short
 #include <boost/test/unit_test.hpp>
 
@@ -43,7 +45,7 @@ flume::StandingWaveDamping damping_of(const std::vector<std::string>& sets) {
 }
 
 const std::string mc_effects =
-    "physics.effects=[\"monaghan_cleary_viscosity\", \"density_diffusion\", \"gravity\", \"dummy_particle_walls\"]";
+    "physics.effects=[\"monaghan_cleary_viscosity\", \"delta_sph\", \"gravity\", \"dummy_particle_walls\"]";
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(standing_wave_frequency_and_viscous_damping_against_linear_theory) {
@@ -53,7 +55,7 @@ BOOST_AUTO_TEST_CASE(standing_wave_frequency_and_viscous_damping_against_linear_
                                             << own.equivalent_decay_percent_per_L << " %/L");
   BOOST_TEST(std::abs(own.frequency_error_percent) < 2.0);
   BOOST_TEST(own.fit.rate_per_s > 0.0);
-  BOOST_TEST(own.equivalent_decay_percent_per_L < 6.0);
+  BOOST_TEST(own.equivalent_decay_percent_per_L < 1.0);
 
   const auto mc = damping_of({mc_effects, "physics.monaghan_cleary_viscosity.kinematic_viscosity_m2ps=5e-3"});
   const auto morris = damping_of({"scene.preset=\"modern\"", "physics.laminar_viscosity.kinematic_viscosity_m2ps=5e-3"});

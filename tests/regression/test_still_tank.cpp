@@ -87,7 +87,7 @@ static double check_still_tank(flume::Flume& fl) {
                                                 << 100 * err << " %");
       ++n;
     }
-  BOOST_TEST(n >= 30);
+  BOOST_TEST(n >= 3 * 8);  // 9 depths a vertical with a support of 5 dx (modern), 11 with 4 dx
   return surface;
 }
 
@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(still_water_stays_still_for_five_seconds) {
   check_still_tank(fl);
 }
 
-// The modern preset (dummy-particle walls, Wendland C2, density diffusion, laminar viscosity):
+// The modern preset (dummy-particle walls, Wendland C2, delta-SPH, laminar viscosity):
 // the same checks, and the wall particles' extrapolated pressure (Adami et al. 2012) is
 // hydrostatic within 5 % wherever the fluid's kernel support is not cut by the free surface:
 // every wall particle some fluid reaches (closer to the solid surface than the support minus
@@ -109,7 +109,7 @@ BOOST_AUTO_TEST_CASE(modern_preset_still_tank_and_hydrostatic_wall_pressure) {
   const double surface = check_still_tank(fl);
   const auto& w = fl.solver().walls();
   const double top = spec.depth_m + surface, rho0 = spec.density_kgpm3, g = spec.g_mps2(), L = spec.length_m;
-  // A layer at exactly the reach (the fourth, 3.5 dx behind the surface with support 4 dx)
+  // A layer at exactly the reach (the fifth, 4.5 dx behind the surface with support 5 dx)
   // sees the first fluid row at the support's edge, where the kernel weight is zero up to
   // rounding: the quarter-spacing margin keeps it out whatever the rounding (no FMA, say).
   const double dx = spec.spacing_m,

@@ -1,12 +1,12 @@
 // The wave-decay study's short form, as CI runs it: the quick scene of
 // studies/wave-decay (kh = 1, H/L = 0.02, gauges every half wavelength from 1 L to 4 L, a
 // sponge at the end) with the modern preset at 10 particles per depth (about a minute on
-// 2 cores). Bounds, from the full study's measurements at this resolution: decay at most
-// 8 % per wavelength (measured 6.5 %; the thesis preset decays by 50 % per wavelength here),
-// height at 1 L within 5 % of Biesel, celerity within 2 % of the dispersion relation, and a
-// monotone fall of height along the flume (no growing noise). The sponge over the last
-// 6.3 m damps the wave entering it: over the last four periods the rms elevation 0.5 m before
-// the far wall is below a fifth of that at its entrance.
+// 2 cores). Bounds: the scheme's goals at this resolution, decay at most 3 % per wavelength
+// (measured 1.97 % on 2026-12-17; the fourtakas preset 6.7 %, the thesis preset 50 %), height
+// at 1 L within 3 % of Biesel (measured 1.012), celerity within 1 % of the dispersion relation
+// (+0.5 %), and a monotone fall of height along the flume (no growing noise). The sponge over
+// the last 6.3 m damps the wave entering it: over the last four periods the rms elevation
+// 0.5 m before the far wall is below a fifth of that at its entrance.
 #define BOOST_TEST_MODULE wave_decay_short
 #include <boost/test/unit_test.hpp>
 
@@ -46,7 +46,7 @@ double rms_after(const std::vector<double>& t, const std::vector<double>& v, dou
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(modern_preset_wave_decays_less_than_eight_percent_per_wavelength) {
+BOOST_AUTO_TEST_CASE(modern_preset_wave_meets_the_scheme_goals_at_ten_per_depth) {
   const auto spec = io::load_scene(SPHFLUME_SOURCE_DIR "/studies/wave-decay/quick.toml",
                                    {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"});
   flume::Flume fl(spec);
@@ -61,10 +61,10 @@ BOOST_AUTO_TEST_CASE(modern_preset_wave_decays_less_than_eight_percent_per_wavel
   BOOST_REQUIRE(d.x.size() == spec.gauges.size());
   BOOST_TEST_MESSAGE("decay " << d.decay_percent_per_L << " %/L, H(1L)/Biesel " << d.H1_over_biesel
                               << ", celerity error " << d.celerity_error_percent << " %");
-  BOOST_TEST(d.decay_percent_per_L <= 8.0);
+  BOOST_TEST(d.decay_percent_per_L <= 3.0);
   BOOST_TEST(d.decay_percent_per_L > 0.0);
-  BOOST_TEST(std::abs(d.H1_over_biesel - 1.0) <= 0.05);
-  BOOST_TEST(std::abs(d.celerity_error_percent) <= 2.0);
+  BOOST_TEST(std::abs(d.H1_over_biesel - 1.0) <= 0.03);
+  BOOST_TEST(std::abs(d.celerity_error_percent) <= 1.0);
   for (std::size_t k = 1; k < d.H.size(); ++k) BOOST_TEST(d.H[k] < d.H[k - 1] * 1.01, "height grows at x = " << d.x[k]);
   const double t0 = spec.duration_s - 4 * spec.wavemaker.period_s;
   const double in = rms_after(rec.t, rec.sponge_in, t0), end = rms_after(rec.t, rec.sponge_end, t0);

@@ -3,7 +3,7 @@
 // water's potential energy, rho g (L' h'^2 - L h^2) / 2 with L' h' = L h (quasi-static; what the
 // viscosity takes is small). For both presets: the work within 10 % of that, and the energy the
 // water gains within 10 % of the work and not above it (the stability suite's energy audit in
-// its simplest case); the modern preset misses the latter (below).
+// its simplest case); the modern preset misses the last by a shortfall of the measured work (below).
 #define BOOST_TEST_MODULE paddle_work
 #include <boost/test/unit_test.hpp>
 #include <cmath>
@@ -50,18 +50,16 @@ BOOST_AUTO_TEST_CASE(thesis_preset_push) {
   BOOST_TEST(o.gained <= o.work);  // the water cannot gain more than the paddle gave
 }
 
-// The modern preset's water gains more energy than the paddle does work (measured 2026-12-14:
-// work 21.3 J/m, gained 24.5, 7 % above what the raised water can hold), for two reasons, in
-// two parts: (1) the Fourtakas density diffusion at this coarse resolution (support 4 dx =
-// 40 % of the depth) lifts still water's centre of mass: with the paddle held still the water
-// gains 1.19 J/m in 6 s (0.2 W/m, steadily: 3.2 J/m in 18 s), nothing without the diffusion
-// (the case below), 0.33 J/m with delta = 0.05 and -0.11 J/m at 20 particles per depth;
-// (2) the dummy walls' work falls short of the quasi-static 22.8 J/m by 6.5 % at 10 and 3.5 %
-// at 20 particles per depth (the pressure force on the paddle is low where the kernel
-// support is cut by the free surface). At 20 per depth the push gains 22.88 J/m, as the raised
-// water should, against 22.01 J/m of measured work. A known miss at the test's resolution,
-// kept visible: the two energy checks are expected to fail (docs/results.md, "Stability").
-// The modern preset's push, run once for the two cases below.
+// The modern preset: the dummy walls' measured work falls short of the quasi-static 22.8 J/m
+// (measured 2026-12-17: 20.9 J/m at 10 particles per depth, 8 % low: the pressure force on the
+// paddle is low where the kernel support is cut by the free surface), while the water gains
+// 21.7 J/m, 5 % below what the raised water holds. So the gain is within 10 % of the physics
+// and of the measured work, but above the measured work by 4 % of it: a shortfall of the
+// work's measurement, not energy from nowhere. (The earlier production preset, fourtakas, gained
+// 24.5 J/m for 21.3 J/m of work, 7 % above what the raised water can hold, its density
+// diffusion lifting still water's centre of mass.) A known miss at the test's resolution, kept
+// visible: exactly the check gained <= work is expected to fail (docs/results.md, "Stability").
+// The modern preset's push, run once for the cases below.
 const Outcome& modern_push() {
   static const Outcome o = push_with("modern");
   return o;
@@ -71,20 +69,22 @@ const Outcome& modern_push() {
 BOOST_AUTO_TEST_CASE(modern_preset_push_work) {
   const Outcome& o = modern_push();
   BOOST_TEST(std::abs(o.work / expected - 1.0) < 0.10, "work " << o.work << " J/m against " << expected);
+  BOOST_TEST(std::abs(o.gained / expected - 1.0) < 0.10, "energy gained " << o.gained << " J/m against " << expected);
+  BOOST_TEST(std::abs(o.gained / o.work - 1.0) < 0.10, "energy gained " << o.gained << " J/m, work " << o.work);
 }
 
-// The known miss: exactly these two checks fail (Boost reports an error if either passes,
-// which is the signal that the scheme has been fixed and this case should become a plain one).
-BOOST_AUTO_TEST_CASE(modern_preset_push_energy, *boost::unit_test::expected_failures(2)) {
+// The known miss: exactly this check fails (Boost reports an error if it passes, which is the
+// signal that the walls' work is measured right and this case should become a plain one).
+BOOST_AUTO_TEST_CASE(modern_preset_push_energy, *boost::unit_test::expected_failures(1)) {
   const Outcome& o = modern_push();
-  BOOST_TEST(std::abs(o.gained / o.work - 1.0) < 0.10, "energy gained " << o.gained << " J/m, work " << o.work);
-  BOOST_TEST(o.gained <= o.work);
+  BOOST_TEST(o.gained <= o.work, "energy gained " << o.gained << " J/m, work " << o.work);
 }
 
 // With nothing doing work, the modern preset without its density diffusion keeps the still
-// tank's energy (measured 2026-12-14: change 0.00 J/m over 6 s); with it the energy rises (1.19 J/m,
-// reported): the diffusion is the only term that gains energy in still water.
-BOOST_AUTO_TEST_CASE(modern_preset_still_water_gains_only_through_density_diffusion) {
+// tank's energy (change +0.013 J/m over 6 s, measured 2026-12-17); with its delta-SPH diffusion
+// the energy may only fall (the water settles: -1.62 J/m), never rise: the fourtakas preset's
+// diffusion gained 1.19 J/m here.
+BOOST_AUTO_TEST_CASE(modern_preset_still_water_gains_no_energy) {
   const std::string scene = std::string(SPHFLUME_SOURCE_DIR) + "/tests/stability/scenes/still_water.toml";
   const auto gained = [&](std::vector<std::string> overrides) {
     overrides.insert(overrides.begin(), "scene.preset=\"modern\"");
@@ -100,4 +100,5 @@ BOOST_AUTO_TEST_CASE(modern_preset_still_water_gains_only_through_density_diffus
   BOOST_TEST_MESSAGE("modern, still water over 6 s: energy change " << without << " J/m without density diffusion, "
                                                                     << with << " J/m with it");
   BOOST_TEST(std::abs(without) < 0.02, "still water's energy changed by " << without << " J/m without density diffusion");
+  BOOST_TEST(with < 0.02, "still water gained " << with << " J/m with the density diffusion");
 }

@@ -345,6 +345,23 @@ BOOST_AUTO_TEST_CASE(lennard_jones_wall_is_monaghans_force_inside_r0_and_nothing
   }
 }
 
+// The cut-off as a fraction of the spacing (a backstop behind dummy walls acts only closer than
+// the fluid ever sits at rest): resolve() sets r0 = cutoff_ratio dx, the default keeps r0 = dx.
+BOOST_AUTO_TEST_CASE(lennard_jones_cutoff_ratio_sets_r0) {
+  const double dx = 0.02;
+  sph::LennardJonesWall standard, backstop;
+  backstop.cutoff_ratio = 0.5;
+  standard.resolve(sph::FlumeScales{9.81, 0.4, 0.4, dx});
+  backstop.resolve(sph::FlumeScales{9.81, 0.4, 0.4, dx});
+  BOOST_TEST(standard.r0 == dx);
+  BOOST_TEST(backstop.r0 == 0.5 * dx);
+  BOOST_TEST(*backstop.D == 5 * 9.81 * 0.4, boost::test_tools::tolerance(1e-15));
+  // Inside 0.5 dx it pushes, beyond it nothing.
+  const double r02 = backstop.r0 * backstop.r0;
+  BOOST_TEST(sph::LennardJonesWall::factor_inside(*backstop.D, r02, 0.4 * dx * 0.4 * dx) > 0.0);
+  BOOST_TEST(sph::LennardJonesWall::factor_inside(*backstop.D, r02, r02) == 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(dummy_walls_extrapolate_the_hydrostatic_pressure_and_mirror_the_velocity) {
   // Adami, Hu & Adams (2012): a wall particle takes the Shepard average of the fluid pressure
   // plus the weight of the fluid between, eq. 27, p_w = (sum_f p_f W + (g - a_w) . sum_f rho_f r_wf W) / sum_f W,

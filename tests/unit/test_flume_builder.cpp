@@ -65,6 +65,35 @@ polygon_m = [[4.0, 0.0], [4.6, 0.0], [4.3, 0.15]]
   BOOST_TEST(found);
 }
 
+// An obstacle's face off the lattice (the breakwater's seaward face at 2.1 m, dx = 0.4/15 m:
+// the lattice's column stood 0.25 dx from it, and the settling pushed that particle into the
+// solid): the water keeps at least 0.45 dx from every face; a face on the lattice keeps its
+// column at 0.5 dx.
+BOOST_AUTO_TEST_CASE(water_keeps_off_an_obstacle_face_off_the_lattice) {
+  const auto segment_distance = [](double px, double py, const flume::Point& a, const flume::Point& b) {
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double t = std::clamp(((px - a.x) * ex + (py - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    return std::hypot(px - a.x - t * ex, py - a.y - t * ey);
+  };
+  for (const char* face : {"2.1", "2.1333333333333333"}) {  // off the lattice; on it (80 dx: a column 0.5 dx away)
+    const bool on_lattice = std::string(face) != "2.1";
+    const auto spec = io::load_scene(std::string(SPHFLUME_SOURCE_DIR) + "/studies/breakwater/base.toml",
+                                     {std::string("obstacle[0].x_m=") + face, "scene.settle_s=0"});
+    const flume::Flume fl(spec);
+    const auto& f = fl.solver().fluid();
+    const auto& poly = spec.obstacles.at(0).polygon;
+    const double dx = spec.spacing_m;
+    double closest = 1e9;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      for (std::size_t k = 0; k < poly.size(); ++k)
+        closest = std::min(closest, segment_distance(f.x[i], f.y[i], poly[k], poly[(k + 1) % poly.size()]));
+    BOOST_TEST_MESSAGE("face at " << face << " m: closest water " << closest / dx << " dx from the obstacle");
+    BOOST_TEST(closest >= 0.45 * dx, "water " << closest / dx << " dx from the obstacle's face at " << face << " m");
+    if (on_lattice) BOOST_TEST(closest <= 0.5 * dx + 1e-9);  // its column 0.5 dx from the face is kept
+    BOOST_TEST(fl.wall_penetrations() == 0);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(piston_motion_and_trajectory) {
   flume::WavemakerSpec s;
   s.type = flume::WavemakerSpec::Type::Piston;

@@ -25,7 +25,8 @@ struct LennardJonesWall {
   // the default strength_factor g d (5 g d, as in SPHysics for waves and dam breaks) holds
   // the bottom layer up against the weight of the column at rest.
   std::optional<double> D;
-  double r0 = 0.0;  // cut-off distance [m]: the initial particle spacing (resolve())
+  double r0 = 0.0;  // cut-off distance [m]: cutoff_ratio x the initial particle spacing (resolve())
+  double cutoff_ratio = 1.0;
   static constexpr double strength_factor = 5.0;
   static constexpr int p1 = 4, p2 = 2;
 
@@ -33,14 +34,15 @@ struct LennardJonesWall {
   static constexpr std::string_view summary = "Monaghan (1994) Lennard-Jones repulsive wall force";
   static constexpr auto parameters() {
     return std::tuple{optional_number("strength_m2ps2", &LennardJonesWall::D, 0, std::numeric_limits<double>::infinity(),
-                                      "strength D [m^2/s^2] (default 5 g depth)", true)};
+                                      "strength D [m^2/s^2] (default 5 g depth)", true),
+                      number("cutoff_ratio", &LennardJonesWall::cutoff_ratio, 0.1, 2, "r0 / dx [-]")};
   }
   std::string label() const { return std::string(name); }
   // Reported beside the parameters (summary.json).
   std::vector<std::pair<std::string_view, double>> reported() const { return {{"r0_m", r0}, {"p1", p1}, {"p2", p2}}; }
   void resolve(const FlumeScales& s) {
     if (!D) D = strength_factor * s.g_mps2 * s.depth_m;
-    r0 = s.spacing_m;
+    r0 = cutoff_ratio * s.spacing_m;
   }
 
   // F such that a_i += F (x_i - x_wall), for 0 < r < r0: D [(r0/r)^4 - (r0/r)^2] / r^2
