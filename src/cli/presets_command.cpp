@@ -71,7 +71,7 @@ void print_text(const nlohmann::json& j) {
       std::string line;
       for (const auto& [k, v] : params.items()) line += (line.empty() ? "" : ", ") + k + " = " + value_text(v);
       if (name == "lennard_jones_wall" && !params.contains("strength_m2ps2"))
-        line += (line.empty() ? "" : ", ") + std::string("strength_m2ps2 = 5 g depth (from the scene)");
+        line += (line.empty() ? "" : ", ") + std::string("strength_m2ps2 = strength_factor g depth (from the scene)");
       std::printf("    %-22s %s\n", name.c_str(), line.c_str());
     }
   }

@@ -96,14 +96,18 @@ BOOST_AUTO_TEST_CASE(still_water_stays_still_for_five_seconds) {
   check_still_tank(fl);
 }
 
-// The modern preset (dummy-particle walls, Wendland C2, delta-SPH, laminar viscosity):
+// The modern preset (dummy-particle walls with a Lennard-Jones backstop, Wendland C2,
+// delta-SPH, laminar viscosity):
 // the same checks, and the wall particles' extrapolated pressure (Adami et al. 2012) is
 // hydrostatic within 5 % wherever the fluid's kernel support is not cut by the free surface:
 // every wall particle some fluid reaches (closer to the solid surface than the support minus
 // dx/2), on the bed away from the end walls and on the end walls deeper than the support.
 BOOST_AUTO_TEST_CASE(modern_preset_still_tank_and_hydrostatic_wall_pressure) {
   const auto spec = io::parse_scene(scene, "still_tank.toml", {"scene.preset=\"modern\""});
-  BOOST_REQUIRE(spec.has<sph::DummyParticleWalls>() && !spec.has<sph::LennardJonesWall>());
+  BOOST_REQUIRE(spec.has<sph::DummyParticleWalls>());
+  // Its Lennard-Jones backstop reaches less than the spacing the water rests from the walls'
+  // first layer: at rest the dummy walls alone hold the water.
+  if (const auto& lj = spec.effects.get<sph::LennardJonesWall>()) BOOST_REQUIRE(lj->cutoff_ratio < 1.0);
   flume::Flume fl(spec);
   BOOST_TEST(fl.wall_layers() >= 3);
   const double surface = check_still_tank(fl);

@@ -356,6 +356,15 @@ BOOST_AUTO_TEST_CASE(lennard_jones_cutoff_ratio_sets_r0) {
   BOOST_TEST(standard.r0 == dx);
   BOOST_TEST(backstop.r0 == 0.5 * dx);
   BOOST_TEST(*backstop.D == 5 * 9.81 * 0.4, boost::test_tools::tolerance(1e-15));
+  // strength_factor sets D = factor g d when D is not given; a given D wins.
+  sph::LennardJonesWall weak, given;
+  weak.strength_factor = 1.0;
+  given.strength_factor = 1.0;
+  given.D = 3.0;
+  weak.resolve(sph::FlumeScales{9.81, 0.4, 0.4, dx});
+  given.resolve(sph::FlumeScales{9.81, 0.4, 0.4, dx});
+  BOOST_TEST(*weak.D == 9.81 * 0.4, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(*given.D == 3.0);
   // Inside 0.5 dx it pushes, beyond it nothing.
   const double r02 = backstop.r0 * backstop.r0;
   BOOST_TEST(sph::LennardJonesWall::factor_inside(*backstop.D, r02, 0.4 * dx * 0.4 * dx) > 0.0);

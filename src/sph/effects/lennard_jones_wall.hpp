@@ -22,19 +22,22 @@ namespace sph {
 
 struct LennardJonesWall {
   // D [m^2/s^2]. Monaghan (1994) asks for D of the order of the largest squared velocity;
-  // the default strength_factor g d (5 g d, as in SPHysics for waves and dam breaks) holds
-  // the bottom layer up against the weight of the column at rest.
+  // by default D = strength_factor g d, 5 g d as in SPHysics for waves and dam breaks, which
+  // holds the bottom layer up against the weight of the column at rest. A backstop behind
+  // dummy walls (cutoff_ratio < 1) needs less: the dummy walls carry the column.
   std::optional<double> D;
   double r0 = 0.0;  // cut-off distance [m]: cutoff_ratio x the initial particle spacing (resolve())
   double cutoff_ratio = 1.0;
-  static constexpr double strength_factor = 5.0;
+  double strength_factor = 5.0;
   static constexpr int p1 = 4, p2 = 2;
 
   static constexpr std::string_view name = "lennard_jones_wall";
   static constexpr std::string_view summary = "Monaghan (1994) Lennard-Jones repulsive wall force";
   static constexpr auto parameters() {
     return std::tuple{optional_number("strength_m2ps2", &LennardJonesWall::D, 0, std::numeric_limits<double>::infinity(),
-                                      "strength D [m^2/s^2] (default 5 g depth)", true),
+                                      "strength D [m^2/s^2] (default strength_factor g depth)", true),
+                      number("strength_factor", &LennardJonesWall::strength_factor, 0.01, 100,
+                             "D / (g depth) when strength_m2ps2 is not given [-]"),
                       number("cutoff_ratio", &LennardJonesWall::cutoff_ratio, 0.1, 2, "r0 / dx [-]")};
   }
   std::string label() const { return std::string(name); }
