@@ -117,6 +117,9 @@ add_library(sphflume_core STATIC
   src/waves/reflection.cpp
   src/waves/damped_oscillation.cpp
   src/waves/stream_function.cpp
+  src/reference/fd_weights.cpp
+  src/reference/potential_tank.cpp
+  src/reference/reference_run.cpp
   ${SPHFLUME_SCENE_READER_SOURCES}
   src/io/outputs.cpp
   src/io/atomic_file.cpp
@@ -136,7 +139,7 @@ add_library(sphflume_core STATIC
 # positive of that compiler with -march=native); silence it for the files that use Eigen only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/waves/obstacle.cpp src/waves/harmonics.cpp src/waves/reflection.cpp
-    src/waves/stream_function.cpp
+    src/waves/stream_function.cpp src/reference/potential_tank.cpp
     PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
   # and -Wrestrict inside std::string's operator+ (GCC bug 105651), which the scene reader's messages trip.
   set_source_files_properties(${SPHFLUME_SCENE_READER_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-restrict")
@@ -160,6 +163,8 @@ add_executable(sphflume
   src/cli/main.cpp
   src/cli/run_command.cpp
   src/cli/load_flume.cpp
+  src/cli/run_files.cpp
+  src/cli/reference_command.cpp
   src/cli/threads.cpp
   src/cli/preview_command.cpp
   src/cli/theory_command.cpp
@@ -186,6 +191,7 @@ sphflume_test(test_neighbours unit tests/unit/test_neighbours.cpp)
 sphflume_test(test_eos unit tests/unit/test_eos.cpp)
 sphflume_test(test_waves unit tests/unit/test_waves.cpp)
 sphflume_test(test_stream_function unit tests/unit/test_stream_function.cpp)
+sphflume_test(test_reference_tank unit tests/unit/test_reference_tank.cpp)
 sphflume_test(test_effects unit tests/unit/test_effects.cpp)
 sphflume_test(test_scene_claims unit tests/unit/test_scene_claims.cpp)
 sphflume_test(test_flume_builder unit tests/unit/test_flume_builder.cpp)
@@ -206,6 +212,7 @@ sphflume_test(test_open_boundary_short regression-short tests/regression/test_op
 sphflume_test(test_validation_short regression-short tests/regression/test_validation_short.cpp)
 sphflume_test(test_breakwater_short regression-short tests/regression/test_breakwater_short.cpp)
 sphflume_test(test_second_order_short regression-short tests/regression/test_second_order_short.cpp)
+sphflume_test(test_reference_flume regression-short tests/regression/test_reference_flume.cpp)
 sphflume_test(test_restart stability tests/stability/test_restart.cpp)
 sphflume_test(test_blowup stability tests/stability/test_blowup.cpp)
 sphflume_test(test_stability_short stability tests/stability/test_stability_short.cpp)

@@ -23,5 +23,6 @@ Action add_study_command(CLI::App& app);
 Action add_preview_command(CLI::App& app);
 Action add_presets_command(CLI::App& app);
 Action add_claims_command(CLI::App& app);
+Action add_reference_command(CLI::App& app);
 
 }  // namespace cli

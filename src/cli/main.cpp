@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
       "Subcommands:\n"
       "  run SCENE.toml --out DIR   run a scene; writes summary.json, gauges.csv, energy.csv,\n"
       "                             frames/ (VTU + frames.pvd for ParaView), gauges.png, snapshot.png\n"
+      "  reference SCENE.toml --out DIR   the same scene as fully nonlinear potential flow (the\n"
+      "                             reference tank); writes gauges.csv as run does, surface.csv, summary.json\n"
       "  preview SCENE.toml --out FILE.png|pdf   draw the scene as built, to scale, before running it\n"
       "  theory dispersion|biesel|obstacle|stream-function   wave theory, linear and steady nonlinear, JSON\n"
       "  reflect GAUGES.csv ...     incident/reflected separation (Goda & Suzuki, Mansard & Funke)\n"
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
     actions[app.get_subcommands({})[before]] = a;
   };
   add(cli::add_run_command);
+  add(cli::add_reference_command);
   add(cli::add_preview_command);
   add(cli::add_theory_command);
   add(cli::add_reflect_command);

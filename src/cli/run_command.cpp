@@ -13,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/load_flume.hpp"
+#include "cli/run_files.hpp"
 #include "cli/threads.hpp"
 #include "flume/simulation.hpp"
 #include "flume/wave_heights.hpp"
@@ -25,28 +26,6 @@
 namespace cli {
 
 namespace {
-// Why DIR cannot hold a run's outputs, or "": it must be (or become) a directory this process
-// can create files in.
-std::string output_directory_problem(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) return "exists and is not a directory";
-  fs::create_directories(dir, ec);
-  if (ec) return "cannot be created (" + ec.message() + ")";
-  const fs::path probe = fs::path(dir) / ".sphflume-write-probe";
-  {
-    std::ofstream out(probe);
-    out << "probe\n";
-    out.close();
-    if (!out) {
-      fs::remove(probe, ec);
-      return "is not writable";
-    }
-  }
-  fs::remove(probe, ec);
-  return "";
-}
-
 struct RunArgs {
   std::string scene, out, resume, beside;
   std::vector<std::string> sets;
@@ -56,27 +35,7 @@ struct RunArgs {
 }  // namespace
 
 namespace {
-// Another run drawn and reported beside this one (--beside DIR).
-struct Beside {
-  io::GaugeSeries series;
-  nlohmann::json summary;  // its summary.json
-};
-
 std::string run_label(const flume::FlumeSpec& s) { return s.preset + " preset"; }
-
-// Reads DIR/summary.json and DIR/gauges.csv; the run must have this scene's gauges.
-Beside read_beside(const std::string& dir, const flume::FlumeSpec& spec) {
-  Beside b;
-  std::ifstream in(dir + "/summary.json");
-  if (!in) throw std::runtime_error("no summary.json there (run that scene first)");
-  b.summary = nlohmann::json::parse(in);
-  const io::Table t = io::read_csv(dir + "/gauges.csv");
-  b.series.t = t.column("t", dir + "/gauges.csv");
-  for (const auto& g : spec.gauges) b.series.eta.push_back(t.column(g.name, dir + "/gauges.csv"));
-  const std::string preset = b.summary.value("preset", std::string());
-  b.series.label = preset.empty() ? b.summary.value("scene", dir) : preset + " preset";
-  return b;
-}
 
 // ", thesis preset 0.58 x Biesel" for the gauge, if the other run measured it.
 std::string beside_height(const std::optional<Beside>& b, const std::string& gauge) {
