@@ -281,6 +281,20 @@ PotentialTank::Rates PotentialTank::rates(double t, const std::vector<double>& e
   r.deta.resize(nx_); r.dphi.resize(nx_); r.eta_t.resize(nx_); r.w.resize(nx_);
   f.phis_t.resize(nx_);
   const Stencil& top = ss_[nz_];
+  // The absorber's damping nu(x), and the damped elevation's nu-weighted mean: the kinematic
+  // condition damps eta - mean, so the absorber takes energy but no water (damping eta itself
+  // drains a nonlinear wave's positive mean and lowers the still level).
+  std::vector<double> nu(nx_, 0.0);
+  double nu_eta = 0, nu_sum = 0;
+  if (s.absorber_length_m > 0)
+    for (int i = 0; i < nx_; ++i) {
+      if (f.x[i] <= s.absorber_start_m) continue;
+      const double q = std::min(1.0, (f.x[i] - s.absorber_start_m) / s.absorber_length_m);
+      nu[i] = s.absorber_strength_per_s * q * q * (3.0 - 2.0 * q);
+      nu_eta += quadrature_[i] * nu[i] * eta[i];
+      nu_sum += quadrature_[i] * nu[i];
+    }
+  const double damped_mean = nu_sum > 0 ? nu_eta / nu_sum : 0.0;
   for (int i = 0; i < nx_; ++i) {
     double ps = 0;
     for (std::size_t m = 0; m < top.at.size(); ++m) ps += top.d1[m] * f.phi[i * (nz_ + 1) + top.at[m]];
@@ -294,16 +308,11 @@ PotentialTank::Rates PotentialTank::rates(double t, const std::vector<double>& e
     const double eta_t = -ex * px + w * slope2;                                     // kinematic
     const double phis_t = -s.g_mps2 * eta[i] - 0.5 * px * px + 0.5 * w * w * slope2;  // dynamic (p = 0)
     const double x_t = s.periodic ? 0.0 : f.paddle.u * (1.0 - xi_[i]);  // the node's own speed
-    double nu = 0;
-    if (s.absorber_length_m > 0 && f.x[i] > s.absorber_start_m) {
-      const double q = std::min(1.0, (f.x[i] - s.absorber_start_m) / s.absorber_length_m);
-      nu = s.absorber_strength_per_s * q * q * (3.0 - 2.0 * q);
-    }
     r.w[i] = w;
     r.eta_t[i] = eta_t;
     f.phis_t[i] = phis_t;
-    r.deta[i] = eta_t + x_t * ex - nu * eta[i];
-    r.dphi[i] = phis_t + x_t * px - nu * phis[i];
+    r.deta[i] = eta_t + x_t * ex - nu[i] * (eta[i] - damped_mean);
+    r.dphi[i] = phis_t + x_t * px - nu[i] * phis[i];
   }
   f.eta_t = r.eta_t;
   f.w = r.w;

@@ -12,8 +12,9 @@
 //   eta_t = -eta_x phis_x + w (1 + eta_x^2),  phis_t = -g eta - phis_x^2 / 2 + w^2 (1 + eta_x^2) / 2,
 // phis = phi on the surface, w = phi_y there, written on grid points that move with the piston
 // (d/dt at fixed xi adds x_t d/dx, x_t = X'(t)(1 - xi)), integrated by the classical 4-stage
-// Runge-Kutta method. An absorber damps both conditions, -nu(x) eta and -nu(x) phis (a numerical
-// beach, Cao, Beck & Schultz 1993), with the SPH sponge's profile nu = nu_max s^2 (3 - 2 s).
+// Runge-Kutta method. An absorber damps both conditions, -nu(x) (eta - its nu-weighted mean) and
+// -nu(x) phis (a numerical beach, Cao, Beck & Schultz 1993, made to conserve the water's
+// volume), with the SPH sponge's profile nu = nu_max s^2 (3 - 2 s).
 // Why this method: the flume's bed is single-valued and the scene's waves non-breaking, which
 // the sigma transform needs; it gives high-order accuracy with a sparse solve per stage, an
 // exact moving piston, any bed (smoothed), and costs seconds for the thesis's flumes. A

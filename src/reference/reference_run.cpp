@@ -103,8 +103,10 @@ ReferenceRun run_reference(const flume::FlumeSpec& s, const ReferenceOptions& op
     run.reference_wavelength_m = 2 * std::numbers::pi * shallowest;  // kh = 1
     run.reference_period_s = 2 * std::numbers::pi / std::sqrt(g / shallowest * std::tanh(1.0));
   }
-  run.cells = opt.cells > 0 ? opt.cells
-                            : static_cast<int>(std::ceil(s.length_m / (run.reference_wavelength_m / opt.points_per_wavelength)));
+  // points_per_wavelength, and at least four points per shallowest depth: a nonlinear shallow
+  // wave's higher harmonics are short (thesis case 2: its fifth harmonic is 3.5 depths long).
+  const double dx_wanted = std::min(run.reference_wavelength_m / opt.points_per_wavelength, shallowest / 4.0);
+  run.cells = opt.cells > 0 ? opt.cells : static_cast<int>(std::ceil(s.length_m / dx_wanted));
   run.cells += run.cells % 2;
   run.dx_m = s.length_m / run.cells;
   run.bed_smoothing_m = raw_bed ? (opt.bed_smoothing_m >= 0 ? opt.bed_smoothing_m : 2.0 * run.dx_m) : 0.0;

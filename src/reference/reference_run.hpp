@@ -16,7 +16,7 @@ namespace reference {
 // wave: its own) at the smallest still depth along the tank, or 2 pi d (kh = 1) for a measured
 // trajectory or no wavemaker.
 struct ReferenceOptions {
-  double points_per_wavelength = 40;  // grid points along x per reference wavelength
+  double points_per_wavelength = 40;  // grid points along x per reference wavelength (and >= 4 per depth)
   double steps_per_period = 60;       // Runge-Kutta steps per reference period (then fitted to the gauge interval)
   int layers = 12;                    // grid intervals from bed to surface
   int order = 4;                      // finite-difference order
