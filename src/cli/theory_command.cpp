@@ -235,8 +235,9 @@ Action add_theory_command(CLI::App& app) {
   so->excludes(ho);
   bies->add_option("--type", a->paddle, "piston (default) or flap (hinged at the bed)")->check(CLI::IsMember({"piston", "flap"}));
   bies->add_option("--order", a->order,
-                   "2: also the piston's second-order theory (Madsen 1971): the bound and the free second "
-                   "harmonic of a first-order paddle, and the paddle's second harmonic that cancels the free one")
+                   "2: also the piston's second-order theory (Schaffer 1996, with the evanescent near field; "
+                   "Madsen's 1971 closed form beside it): the bound and the free second harmonic of a first-order "
+                   "paddle, and the paddle's second harmonic that cancels the free one")
       ->check(CLI::Range(1, 2));
   CLI::App* obs = theory->add_subcommand(
       "obstacle",
@@ -327,7 +328,11 @@ Action add_theory_command(CLI::App& app) {
                                {"bound_second_harmonic_m", s2.bound_second_harmonic_m},
                                {"free_second_harmonic_first_order_paddle_m", s2.free_second_harmonic_m},
                                {"bound_over_first", s2.bound_second_harmonic_m / (0.5 * ratio * S)},
-                               {"free_over_first", s2.free_second_harmonic_m / (0.5 * ratio * S)}};
+                               {"free_over_first", s2.free_second_harmonic_m / (0.5 * ratio * S)},
+                               {"paddle_second_harmonic_quadrature_m", s2.second_order_quadrature_m},
+                               {"evanescent_modes", s2.modes},
+                               {"madsen_paddle_second_harmonic_m", s2.madsen_second_order_amplitude_m},
+                               {"madsen_free_second_harmonic_m", s2.madsen_free_second_harmonic_m}};
         }
       }
     }

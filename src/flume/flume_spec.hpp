@@ -57,7 +57,7 @@ struct WavemakerSpec {
   double stroke_m = 0;        // full excursion S (given, or from height_m via Biesel); multisine: sum of S_j
   std::optional<double> height_m;  // target height; the stroke is derived if given (multisine: per component)
   double ramp_periods = 0;    // smooth start over this many periods (regular)
-  // Regular: order 2 adds X2 sin(2 omega t) (Madsen 1971, waves::piston_second_order), so the
+  // Regular: order 2 adds X2 sin(2 omega t) (Schaffer 1996, waves::piston_second_order), so the
   // paddle makes no free second harmonic.
   int order = 1;
   double second_order_amplitude_m = 0;  // X2 (0 at order 1)

@@ -54,7 +54,7 @@ sph::RigidState PistonMotion::operator()(double t) const {
   r.dx = half_stroke_ * s * w;
   r.vx = half_stroke_ * (omega_ * c * w + s * dw);
   r.ax = half_stroke_ * (-omega_ * omega_ * s * w + 2.0 * omega_ * c * dw + s * ddw);
-  if (second_ != 0) {  // X2 sin(2 omega t), under the same ramp (Madsen 1971)
+  if (second_ != 0) {  // X2 sin(2 omega t), under the same ramp (second-order wavemaker theory, waves::piston_second_order)
     const double w2 = 2.0 * omega_, s2 = std::sin(w2 * t), c2 = std::cos(w2 * t);
     r.dx += second_ * s2 * w;
     r.vx += second_ * (w2 * c2 * w + s2 * dw);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <stdexcept>
 
@@ -61,18 +62,62 @@ double stokes2_elevation(double a, double k, double h, double theta) {
 
 double ursell_number(double H, double L, double h) { return H * L * L / (h * h * h); }
 
-PistonSecondOrder piston_second_order(double depth_m, double period_s, double height_m, double g) {
+namespace {
+using Complex = std::complex<double>;
+// The integral of cosh(a (z + h)) cosh(b (z + h)) over -h < z < 0, for complex a and b.
+Complex cosh_overlap(Complex a, Complex b, double h) {
+  if (std::abs(a - b) < 1e-12 * (1.0 + std::abs(a))) return h / 2.0 + std::sinh(2.0 * a * h) / (4.0 * a);
+  if (std::abs(b) == 0.0) return std::sinh(a * h) / a;
+  return (a * std::sinh(a * h) * std::cosh(b * h) - b * std::cosh(a * h) * std::sinh(b * h)) / (a * a - b * b);
+}
+}  // namespace
+
+PistonSecondOrder piston_second_order(double depth_m, double period_s, double height_m, double g, int modes) {
   if (!(height_m > 0) || !std::isfinite(height_m)) throw std::invalid_argument("second-order wavemaker: the height must be positive");
-  const double omega = 2.0 * std::numbers::pi / period_s;
-  const double k = wavenumber(omega, depth_m, g), k2 = wavenumber(2.0 * omega, depth_m, g);
-  const double kh = k * depth_m, sh = std::sinh(kh), m1 = piston_height_over_stroke(kh);
+  if (modes < 0) throw std::invalid_argument("second-order wavemaker: the number of evanescent modes must be >= 0");
+  const double h = depth_m, omega = 2.0 * std::numbers::pi / period_s;
+  const double k = wavenumber(omega, h, g), k2 = wavenumber(2.0 * omega, h, g);
+  const double kh = k * h, sh = std::sinh(kh), m1 = piston_height_over_stroke(kh);
   PistonSecondOrder r;
   r.kh = kh;
-  r.k2h = k2 * depth_m;
-  // Madsen (1971): the paddle's second harmonic that cancels the free one.
-  r.second_order_amplitude_m = height_m * height_m / (32.0 * depth_m) * (3.0 * std::cosh(kh) / (sh * sh * sh) - 2.0 / m1);
-  r.bound_second_harmonic_m = stokes2_second_harmonic(0.5 * height_m, k, depth_m);
-  r.free_second_harmonic_m = piston_height_over_stroke(r.k2h) * r.second_order_amplitude_m;
+  r.k2h = k2 * h;
+  r.modes = modes;
+  r.bound_second_harmonic_m = stokes2_second_harmonic(0.5 * height_m, k, h);
+  r.madsen_second_order_amplitude_m = height_m * height_m / (32.0 * h) * (3.0 * std::cosh(kh) / (sh * sh * sh) - 2.0 / m1);
+  r.madsen_free_second_harmonic_m = piston_height_over_stroke(r.k2h) * r.madsen_second_order_amplitude_m;
+  // First order (complex amplitudes of e^(i omega t)): X1 = Re(Xc e^(i omega t)), Xc = -i S/2, and
+  // phi1 = Re(sum_n a_n cosh(k_n (z + h)) e^(i (omega t - k_n x))), a_n from phi1_x = dX1/dt at
+  // x = 0 projected on each mode: a_n = -omega Xc sinh(k_n h) / (k_n^2 N_n).
+  const Complex i(0.0, 1.0);
+  std::vector<Complex> kn{Complex(k, 0.0)};
+  for (double kappa : evanescent_wavenumbers(omega, h, modes, g)) kn.push_back(Complex(0.0, -kappa));
+  const Complex Xc = -i * (0.5 * height_m / m1);
+  std::vector<Complex> a(kn.size());
+  for (std::size_t n = 0; n < kn.size(); ++n) a[n] = -omega * Xc * std::sinh(kn[n] * h) / (kn[n] * kn[n] * cosh_overlap(kn[n], kn[n], h));
+  // Second order at 2 omega. The paddle: phi2_x(0, z) = 2 i omega X2c - (1/2) Xc phi1_xx(0, z).
+  // The surface: g phi2_z + phi2_tt = -d/dt |grad phi1|^2 + (1/g) phi1_t d/dz (phi1_tt + g phi1_z);
+  // the pair (m, n)'s part of the right side, with C = cosh(k h), S = sinh(k h),
+  //   F_mn = i omega a_m a_n [k_m k_n (C_m C_n - S_m S_n) + (k_n^2 C_m / C_n + k_m^2 C_n / C_m) / 4],
+  // is answered by the bound wave B_mn cosh(K (z + h)) e^(-i K x), K = k_m + k_n,
+  //   B_mn = F_mn / (g K sinh(K h) - 4 omega^2 cosh(K h)).
+  // The free propagating wave c0 cosh(k2 (z + h)) e^(-i k2 x) takes what is left of the paddle
+  // condition, projected on cosh(k2 (z + h)).
+  Complex rest = 0.0;  // the projection of -phi1-terms and the bound waves' x-velocity, less X2's
+  for (std::size_t n = 0; n < kn.size(); ++n) rest += 0.5 * Xc * kn[n] * kn[n] * a[n] * cosh_overlap(k2, kn[n], h);
+  for (std::size_t m = 0; m < kn.size(); ++m)
+    for (std::size_t n = 0; n < kn.size(); ++n) {
+      const Complex Cm = std::cosh(kn[m] * h), Cn = std::cosh(kn[n] * h), Sm = std::sinh(kn[m] * h), Sn = std::sinh(kn[n] * h);
+      const Complex F = i * omega * a[m] * a[n] *
+                        (kn[m] * kn[n] * (Cm * Cn - Sm * Sn) + 0.25 * (kn[n] * kn[n] * Cm / Cn + kn[m] * kn[m] * Cn / Cm));
+      const Complex K = kn[m] + kn[n];
+      const Complex B = F / (g * K * std::sinh(K * h) - 4.0 * omega * omega * std::cosh(K * h));
+      rest += i * K * B * cosh_overlap(k2, K, h);
+    }
+  // c0 (-i k2 N2) = 2 i omega X2c sinh(k2 h)/k2 + rest; X2c cancels c0.
+  const Complex X2c = -rest / (2.0 * i * omega * std::sinh(k2 * h) / k2);
+  r.second_order_amplitude_m = -X2c.imag();  // Re(X2c e^(2 i omega t)) = Re X2c cos - Im X2c sin
+  r.second_order_quadrature_m = X2c.real();
+  r.free_second_harmonic_m = piston_height_over_stroke(r.k2h) * std::abs(X2c);
   return r;
 }
 

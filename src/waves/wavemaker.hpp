@@ -32,24 +32,34 @@ double stokes2_elevation(double amplitude_m, double k, double depth_m, double th
 double stokes2_second_harmonic(double amplitude_m, double k, double depth_m);
 double ursell_number(double height_m, double wavelength_m, double depth_m);
 
-// Second-order piston wavemaker theory for a regular wave (Madsen 1971; Schaffer 1996, its
-// superharmonic part for one frequency). A piston moving X(t) = (S/2) sin(omega t) makes, beside
-// the first-order wave of height H = S x (H/S), the second harmonic bound to it (Stokes's
+// Second-order piston wavemaker theory for a regular wave (Schaffer 1996, its superharmonic part
+// for one frequency; Madsen 1971 beside it). A piston moving X(t) = (S/2) sin(omega t) makes,
+// beside the first-order wave of height H = S x (H/S), the second harmonic bound to it (Stokes's
 // a2_bound, travelling with the first harmonic at wavenumber 2k) and a spurious free second
 // harmonic of wavenumber k2 (omega2^2 = g k2 tanh k2 h at omega2 = 2 omega) travelling at its own,
-// slower speed. Adding X2 sin(2 omega t) to the motion with
-//   X2 = H^2 / (32 h) (3 cosh kh / sinh^3 kh - 2 / m1),  m1 = H/S at kh (Madsen 1971)
-// cancels the free harmonic; without it the free harmonic's amplitude is m1(k2 h) X2 in antiphase
-// (the wave X2 would make, with the opposite sign). Evanescent second-order terms are left out.
+// slower speed. Adding X2 sin(2 omega t) to the motion cancels the free harmonic.
+// The free harmonic is found as Schaffer found it: the first-order solution with its evanescent
+// modes a_n cosh(k_n (z + h)) e^(-i k_n x) (k_n = -i kappa_n), the second-order free-surface
+// forcing of every pair (m, n) of them answered by its bound wave at k_m + k_n, and the paddle's
+// second-order condition phi2_x = dX2/dt - X1 phi1_xx projected on the free propagating mode at
+// 2 omega (the pair and paddle sums truncated at `modes` evanescent modes; converged to 1e-4 by
+// 200). Madsen's (1971) closed form, X2 = H^2 / (32 h) (3 cosh kh / sinh^3 kh - 2 / m1) with
+// m1 = H/S, leaves out the near field and is reported beside it: at kh = 0.6 its free harmonic
+// is 10 % too small (the reference tank agrees with the complete value within 0.3 %).
 // Valid while the second harmonic is a small correction (Ursell number below about 26).
 struct PistonSecondOrder {
   double kh, k2h;                 // first-order and free second-harmonic wavenumbers times depth
-  double second_order_amplitude_m;  // X2, the paddle's second-harmonic amplitude
+  double second_order_amplitude_m;  // X2, the paddle's second harmonic in phase with sin(2 omega t)
+  double second_order_quadrature_m; // and its part in phase with cos(2 omega t) (the near field's; small)
   double bound_second_harmonic_m;   // a2 bound (Stokes), in phase with cos(2 (k x - omega t))
-  double free_second_harmonic_m;    // the free harmonic a first-order paddle makes: m1(k2 h) X2,
-                                    // as -cos(k2 x - 2 omega t)
+  double free_second_harmonic_m;    // the free harmonic's amplitude a first-order paddle makes:
+                                    // m1(k2 h) |X2| (the wave the paddle's X2 would make, opposed)
+  double madsen_second_order_amplitude_m;  // Madsen's X2
+  double madsen_free_second_harmonic_m;    // m1(k2 h) x Madsen's X2
+  int modes;                        // evanescent modes kept
 };
-PistonSecondOrder piston_second_order(double depth_m, double period_s, double height_m, double g = standard_gravity);
+PistonSecondOrder piston_second_order(double depth_m, double period_s, double height_m, double g = standard_gravity,
+                                      int modes = 200);
 
 // A periodic broadband piston signal for measuring a transfer function over a band in one run
 // (a "multisine"): the sum of sines at the odd multiples n / T_r of the repeat frequency 1/T_r in

@@ -1,12 +1,13 @@
 // The potential-flow reference tank as a wave flume (a piston, scenes read as `sphflume
 // reference` reads them) against answers known independently of it: Biesel's transfer
 // function in the linear limit, second-order wavemaker theory (Stokes's bound harmonic,
-// Madsen's free one), a solitary wave's speed (Grimshaw 1971 / Fenton 1972), and its own
+// Schaffer's free one, and the second-order paddle that cancels it), a solitary wave's speed (Grimshaw 1971 / Fenton 1972), and its own
 // convergence (halving the grid and the time step).
 #define BOOST_TEST_MODULE reference_flume
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "flume/wave_heights.hpp"
@@ -43,42 +44,47 @@ BOOST_AUTO_TEST_CASE(a_gentle_piston_wave_has_biesel_height) {
 
 namespace {
 // studies/wave-generation's piston (kh = 0.6) at H/d = 0.025, in a 24 m tank with a 12 m
-// sponge so that the window 17-29 s holds the steady wave at all 17 gauges (1-9 m) without its
-// reflection: the second harmonic along them split into bound and free waves. Run once.
-const flume::SecondHarmonicAlongFlume& gentle_second_harmonic() {
-  static const flume::SecondHarmonicAlongFlume split = [] {
+// sponge so that the window 17-26 s holds the steady wave at all 17 gauges (1-9 m) without its
+// reflection: the second harmonic along them split into bound and free waves. Run once per order.
+const flume::SecondHarmonicAlongFlume& gentle_second_harmonic(int order) {
+  static std::map<int, flume::SecondHarmonicAlongFlume> done;
+  if (!done.count(order)) {
     const flume::FlumeSpec s = scene_file("studies/wave-generation/base.toml",
-                                          {"wavemaker.height_m=0.01", "scene.duration_s=30", "tank.length_m=24",
-                                           "absorber.length_m=12"});
+                                          {"wavemaker.height_m=0.01", "scene.duration_s=26", "tank.length_m=24",
+                                           "absorber.length_m=12", "wavemaker.order=" + std::to_string(order)});
     reference::ReferenceOptions opt;
     opt.points_per_wavelength = 80;  // 40 per free second-harmonic wavelength
     const auto run = reference::run_reference(s, opt);
     BOOST_REQUIRE(run.ok);
     const auto r = flume::second_harmonic_along_flume(s, run.gauge_t, run.gauge_eta, 17.0, 4);
-    BOOST_TEST_MESSAGE("gentle piston wave: first " << r.mean_first_m << " m, bound " << r.bound_m << " m (Stokes "
-                       << r.theory_bound_m << "), free " << r.free_m << " m (Madsen " << r.theory_free_first_order_m
-                       << "), fit residual " << r.rms_residual_m << " m; " << run.cells << " cells, " << run.wall_time_s << " s");
-    return r;
-  }();
-  return split;
+    BOOST_TEST_MESSAGE("gentle piston wave, order " << order << ": first " << r.mean_first_m << " m, bound " << r.bound_m
+                       << " m (Stokes " << r.theory_bound_m << "), free " << r.free_m << " m (first-order paddle: theory "
+                       << r.theory_free_first_order_m << "), fit residual " << r.rms_residual_m << " m; " << run.cells
+                       << " cells, " << run.wall_time_s << " s");
+    done[order] = r;
+  }
+  return done[order];
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_bound_second_harmonic_is_stokes_and_the_free_one_travels_at_its_own_speed) {
-  // Stokes's bound harmonic for the first harmonic's height within 5 %; the second harmonic is
-  // bound + free waves, the free one at the linear dispersion relation's wavenumber for 2 omega:
-  // the two-wave fit leaves less than 5 % of the free amplitude.
-  const auto& r = gentle_second_harmonic();
+BOOST_AUTO_TEST_CASE(a_first_order_pistons_second_harmonics_follow_second_order_theory) {
+  // Stokes's bound harmonic and Schaffer's free one (waves::piston_second_order, with the
+  // near field's evanescent modes) within 5 %; the second harmonic is bound + free waves, the
+  // free one at the linear dispersion relation's wavenumber for 2 omega: the two-wave fit leaves
+  // less than 5 % of the free amplitude.
+  const auto& r = gentle_second_harmonic(1);
   BOOST_TEST(std::abs(r.bound_m / r.theory_bound_m - 1) < 0.05);
+  BOOST_TEST(std::abs(r.free_m / r.theory_free_first_order_m - 1) < 0.05);
   BOOST_TEST(r.rms_residual_m < 0.05 * r.free_m);
 }
 
-// Madsen's (1971) free second harmonic leaves out the first-order evanescent modes' part
-// (Schaffer 1996): the tank's free wave is 11.8 % above it here (measured 2026-12-19). Until the
-// full second-order transfer function is coded this stays an expected failure.
-BOOST_AUTO_TEST_CASE(the_free_second_harmonic_of_a_first_order_piston_is_madsens, *boost::unit_test::expected_failures(1)) {
-  const auto& r = gentle_second_harmonic();
-  BOOST_TEST(std::abs(r.free_m / r.theory_free_first_order_m - 1) < 0.05);
+BOOST_AUTO_TEST_CASE(a_second_order_piston_makes_almost_no_free_second_harmonic) {
+  // `wavemaker.order = 2`: the paddle's X2 sin(2 omega t) cancels the free harmonic. Goal: below
+  // 10 % of the first-order paddle's.
+  const double first_order = gentle_second_harmonic(1).free_m;
+  const auto& r = gentle_second_harmonic(2);
+  BOOST_TEST(r.free_m < 0.10 * first_order);
+  BOOST_TEST(std::abs(r.bound_m / r.theory_bound_m - 1) < 0.05);
 }
 
 namespace {

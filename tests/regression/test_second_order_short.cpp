@@ -2,7 +2,7 @@
 // kh = 0.60, H = 0.04 m, modern preset, 10 per depth; two runs of about a minute each). The
 // second harmonic along 6.5 m of gauges is split into its bound and free waves
 // (flume::second_harmonic_along_flume). A first-order paddle's free harmonic and the bound one
-// against second-order theory (Madsen 1971; Stokes), within 10 %, the accuracy of the split with
+// against second-order theory (Schaffer 1996; Stokes), within 10 %, the accuracy of the split with
 // the SPH's own 3 % short-wave celerity error (measured on the full flume, 2026-12-19: free
 // +1.3 %, bound +0.1 %). With `wavemaker.order = 2` the free harmonic must fall well below it:
 // the goal is 10 % of the first-order value; measured 12.5 % on the full flume (docs/results.md

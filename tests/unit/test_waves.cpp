@@ -304,7 +304,7 @@ BOOST_AUTO_TEST_CASE(second_order_piston_meets_the_long_wave_paddle) {
   // In shallow water the paddle that makes a wave of permanent form moves with the
   // depth-averaged velocity U = c eta / (d + eta) (Goring 1978); expanded to second order with
   // Stokes's bound harmonic and the paddle's own excursion, its second harmonic is
-  // X2 = 3 H^2 / (32 k^3 d^4) (1 + O((kd)^2)). Madsen's X2 must tend to it.
+  // X2 = 3 H^2 / (32 k^3 d^4) (1 + O((kd)^2)). Second-order theory's X2 (and Madsen's) must tend to it.
   const double d = 0.5, g = waves::standard_gravity;
   for (double kd : {0.05, 0.1}) {
     const double k = kd / d, omega = std::sqrt(g * k * std::tanh(kd)), T = 2 * std::numbers::pi / omega;
@@ -314,13 +314,31 @@ BOOST_AUTO_TEST_CASE(second_order_piston_meets_the_long_wave_paddle) {
     const double long_wave = 3 * H * H / (32 * std::pow(k, 3) * std::pow(d, 4));
     BOOST_TEST_INFO("kd " << kd << ": X2 " << s.second_order_amplitude_m << ", long-wave paddle " << long_wave);
     BOOST_TEST(std::abs(s.second_order_amplitude_m / long_wave - 1) < 2 * kd * kd);
-    // Its free harmonic is the second-harmonic wave a piston of stroke 2 X2 makes at 2 omega.
-    BOOST_TEST(s.free_second_harmonic_m ==
-                   waves::piston_height_over_stroke(waves::dispersion(d, T / 2).kh) * s.second_order_amplitude_m,
+    BOOST_TEST(std::abs(s.madsen_second_order_amplitude_m / long_wave - 1) < 2 * kd * kd);
+    // Its free harmonic is the second-harmonic wave a piston of stroke 2 |X2| makes at 2 omega.
+    BOOST_TEST(s.free_second_harmonic_m == waves::piston_height_over_stroke(waves::dispersion(d, T / 2).kh) *
+                                               std::hypot(s.second_order_amplitude_m, s.second_order_quadrature_m),
                boost::test_tools::tolerance(1e-12));
     BOOST_TEST(s.bound_second_harmonic_m == waves::stokes2_second_harmonic(H / 2, k, d), boost::test_tools::tolerance(1e-12));
   }
   BOOST_CHECK_THROW(waves::piston_second_order(d, 2.0, 0.0), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(second_order_piston_theory_converges_in_its_evanescent_modes) {
+  // The near field's part of the free second harmonic (Schaffer 1996) as a sum over the
+  // first-order evanescent modes and their pairs: 200 modes within 1e-3 of 800; without them
+  // (0 modes) it differs from the complete value, most at intermediate depth (kh = 0.6: 10 %).
+  const double d = 0.4, T = 2.235, H = 0.04;
+  const auto full = waves::piston_second_order(d, T, H, waves::standard_gravity, 800);
+  const auto standard = waves::piston_second_order(d, T, H);
+  const auto none = waves::piston_second_order(d, T, H, waves::standard_gravity, 0);
+  BOOST_TEST_MESSAGE("kh 0.6: free second harmonic " << standard.free_second_harmonic_m << " m (800 modes "
+                     << full.free_second_harmonic_m << ", none " << none.free_second_harmonic_m << ", Madsen "
+                     << standard.madsen_free_second_harmonic_m << ")");
+  BOOST_TEST(std::abs(standard.free_second_harmonic_m / full.free_second_harmonic_m - 1) < 1e-3);
+  BOOST_TEST(std::abs(none.free_second_harmonic_m / full.free_second_harmonic_m - 1) > 0.02);
+  BOOST_TEST(std::abs(standard.second_order_quadrature_m) < 0.01 * standard.second_order_amplitude_m);
+  BOOST_CHECK_THROW(waves::piston_second_order(d, T, H, waves::standard_gravity, -1), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(second_harmonic_split_recovers_bound_and_free_waves) {
