@@ -16,8 +16,9 @@ FORM     = $(if $(FULL),--full,)
 all: build
 
 help:
-	@echo "make demo      install, build, run validation case 1 with the modern preset into $(OUT)/demo/ and"
-	@echo "               with the thesis preset into $(OUT)/demo/thesis/, drawn beside it (figures included)"
+	@echo "make demo      install, build, run validation case 1 with the modern preset into $(OUT)/demo/,"
+	@echo "               with the thesis preset into $(OUT)/demo/thesis/ and as potential flow (the reference"
+	@echo "               tank) into $(OUT)/demo/reference/, each drawn beside another (figures included)"
 	@echo "make test      install, build, run every test (ctest)"
 	@echo "make test-sanitize  the unit, short regression and stability tests built with ASan + UBSan ($(BUILD)-sanitize/)"
 	@echo "make fuzz      fuzz the scene reader with libFuzzer for FUZZ_SECONDS (600); corpus in tests/fuzz/corpus"
@@ -38,10 +39,12 @@ build: deps $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
 
 # The demo: validation case 1 with the modern preset (sphflume's production scheme) into
-# $(OUT)/demo/, the thesis's scheme on the same flume into $(OUT)/demo/thesis/, drawn beside it.
+# $(OUT)/demo/, the thesis's scheme on the same flume into $(OUT)/demo/thesis/, drawn beside it,
+# and the potential-flow reference tank into $(OUT)/demo/reference/, drawn beside the modern run.
 demo: build
 	$(SPHFLUME) run scenes/demo_thesis.toml --out $(OUT)/demo/thesis --no-frames
 	$(SPHFLUME) run scenes/demo.toml --out $(OUT)/demo --beside $(OUT)/demo/thesis
+	$(SPHFLUME) reference scenes/demo.toml --out $(OUT)/demo/reference --beside $(OUT)/demo
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j 1
