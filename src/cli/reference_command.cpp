@@ -29,18 +29,9 @@ struct ReferenceArgs {
 };
 
 void write_files(const std::string& dir, const flume::FlumeSpec& spec, const reference::ReferenceRun& r) {
-  {
-    io::AtomicFile g(dir + "/gauges.csv");
-    g.out() << "t";
-    for (const auto& gauge : spec.gauges) g.out() << "," << gauge.name;
-    g.out() << "\n";
-    for (std::size_t k = 0; k < r.gauge_t.size(); ++k) {
-      g.out() << r.gauge_t[k];
-      for (const auto& eta : r.gauge_eta) g.out() << "," << eta[k];
-      g.out() << "\n";
-    }
-    g.commit();
-  }
+  std::vector<std::string> names;
+  for (const auto& gauge : spec.gauges) names.push_back(gauge.name);
+  io::write_gauge_table(dir + "/gauges.csv", names, r.gauge_t, r.gauge_eta);
   {
     io::AtomicFile e(dir + "/energy.csv");
     e.out() << "t,kinetic,potential,total,volume\n";

@@ -94,19 +94,22 @@ void RunWriter::on_progress(const flume::Flume& f, double fraction, double wall_
 }
 
 // Each table on its own: one that cannot be written does not stop the others.
-void RunWriter::write_tables() {
-  keeping_going([&] {
-    AtomicTextFile g(dir_ + "/gauges.csv");
-    g.out() << "t";
-    for (const auto& n : gauge_names_) g.out() << "," << n;
+void write_gauge_table(const std::string& path, const std::vector<std::string>& names, const std::vector<double>& t,
+                       const std::vector<std::vector<double>>& eta) {
+  AtomicTextFile g(path);
+  g.out() << "t";
+  for (const auto& n : names) g.out() << "," << n;
+  g.out() << "\n";
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    g.out() << t[r];
+    for (const auto& e : eta) g.out() << "," << e[r];
     g.out() << "\n";
-    for (std::size_t r = 0; r < gauge_t.size(); ++r) {
-      g.out() << gauge_t[r];
-      for (const auto& eta : gauge_eta) g.out() << "," << eta[r];
-      g.out() << "\n";
-    }
-    g.commit();
-  });
+  }
+  g.commit();
+}
+
+void RunWriter::write_tables() {
+  keeping_going([&] { write_gauge_table(dir_ + "/gauges.csv", gauge_names_, gauge_t, gauge_eta); });
   keeping_going([&] {
     AtomicTextFile e(dir_ + "/energy.csv");
     e.out() << "t,kinetic,potential,total,elastic,max_speed,wall_work,wall_exchange\n";

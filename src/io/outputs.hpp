@@ -63,6 +63,11 @@ class RunWriter : public flume::RunObserver {
   template <class Write> void keeping_going(Write&& write);  // runs write, notes a WriteError
 };
 
+// gauges.csv: "t,<name>,..." then one row per sample (eta[g][row]), written atomically. `run` and
+// `reference` write their records with it, so every analysis reads both the same way.
+void write_gauge_table(const std::string& path, const std::vector<std::string>& names, const std::vector<double>& t,
+                       const std::vector<std::vector<double>>& eta);
+
 // The final fluid state in id order, hashed (FNV-1a, 64 bits, over the bytes of x, y, vx, vy,
 // rho and e): equal fingerprints mean bit-identical states (restart, thread counts).
 std::string state_fingerprint(const sph::FluidParticles& f);

@@ -37,8 +37,7 @@ class SmoothBed {
       }
       ys[k] = sum / weights;
     }
-    flat_ = std::all_of(ys.begin(), ys.end(), [&](double y) { return y == ys.front(); });
-    if (flat_) { level_ = ys.front(); return; }
+    if (std::all_of(ys.begin(), ys.end(), [&](double y) { return y == ys.front(); })) { level_ = ys.front(); return; }
     spline_ = gsl_spline_alloc(gsl_interp_cspline, n);
     accel_ = gsl_interp_accel_alloc();
     gsl_spline_init(spline_, xs.data(), ys.data(), n);
@@ -61,7 +60,6 @@ class SmoothBed {
   }
 
  private:
-  bool flat_ = true;
   double level_ = 0, x_lo_ = 0, x_hi_ = 0;
   gsl_spline* spline_ = nullptr;
   gsl_interp_accel* accel_ = nullptr;
@@ -74,7 +72,6 @@ struct PotentialTank::Field {
   std::vector<double> x, D, Dx, Dxx, yb, ybx, ybxx;  // per column
   std::vector<double> phi;  // per node (i, j), j = 0..nz (the surface row included)
   std::vector<double> eta_t, phis_t, w;  // Eulerian rates and phi_y on the surface, per column
-  bool have_rates = false;
   Eigen::SparseMatrix<double> A;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
   bool analysed = false;
@@ -171,7 +168,6 @@ void PotentialTank::set_state(double t, std::vector<double> eta, std::vector<dou
   t_ = t;
   eta_ = std::move(eta);
   phi_ = std::move(phi);
-  field_->have_rates = false;
 }
 
 // Sets the geometry of the state (eta at time t) the Laplace problem is solved on.
@@ -278,8 +274,8 @@ PotentialTank::Rates PotentialTank::rates(double t, const std::vector<double>& e
   Field& f = *field_;
   const TankSetup& s = setup_;
   Rates r;
-  r.deta.resize(nx_); r.dphi.resize(nx_); r.eta_t.resize(nx_); r.w.resize(nx_);
-  f.phis_t.resize(nx_);
+  r.deta.resize(nx_); r.dphi.resize(nx_);
+  f.eta_t.resize(nx_); f.w.resize(nx_); f.phis_t.resize(nx_);
   const Stencil& top = ss_[nz_];
   // The absorber's damping nu(x), and the damped elevation's nu-weighted mean: the kinematic
   // condition damps eta - mean, so the absorber takes energy but no water (damping eta itself
@@ -308,15 +304,12 @@ PotentialTank::Rates PotentialTank::rates(double t, const std::vector<double>& e
     const double eta_t = -ex * px + w * slope2;                                     // kinematic
     const double phis_t = -s.g_mps2 * eta[i] - 0.5 * px * px + 0.5 * w * w * slope2;  // dynamic (p = 0)
     const double x_t = s.periodic ? 0.0 : f.paddle.u * (1.0 - xi_[i]);  // the node's own speed
-    r.w[i] = w;
-    r.eta_t[i] = eta_t;
+    f.w[i] = w;
+    f.eta_t[i] = eta_t;
     f.phis_t[i] = phis_t;
     r.deta[i] = eta_t + x_t * ex - nu[i] * (eta[i] - damped_mean);
     r.dphi[i] = phis_t + x_t * px - nu[i] * phis[i];
   }
-  f.eta_t = r.eta_t;
-  f.w = r.w;
-  f.have_rates = true;
   return r;
 }
 
@@ -335,7 +328,6 @@ void PotentialTank::step(double dt) {
   }
   for (std::size_t i = 0; i < n; ++i) { eta_[i] += dt * se[i]; phi_[i] += dt * sp[i]; }
   t_ += dt;
-  field_->have_rates = false;
 }
 
 namespace {

@@ -83,13 +83,12 @@ class PotentialTank {
   double min_depth() const;
 
  private:
-  struct Rates { std::vector<double> deta, dphi, eta_t, w; };
+  struct Rates { std::vector<double> deta, dphi; };  // d/dt at the (moving) nodes
   Rates rates(double t, const std::vector<double>& eta, const std::vector<double>& phi);
   void set_geometry(double t, const std::vector<double>& eta);
   Eigen::VectorXd assemble(const std::vector<double>& surface, const std::function<double(int, int)>& wall_value, bool matrix);
   void solve_laplace(double t, const std::vector<double>& eta, const std::vector<double>& phi);
   std::vector<double> unpack(const Eigen::VectorXd& solution, const std::vector<double>& surface) const;
-  int columns() const { return nx_; }
   int unknown(int i, int j) const { return i * nz_ + j; }
 
   TankSetup setup_;

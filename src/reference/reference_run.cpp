@@ -15,17 +15,22 @@ namespace reference {
 
 namespace {
 
-// The highest point of a polygon's outline above x, or -inf where it does not cover x.
-double polygon_top(const std::vector<flume::Point>& poly, double x) {
-  double top = -std::numeric_limits<double>::infinity();
+// The lowest and highest points of a polygon's outline above x (+inf, -inf where it does not cover x).
+std::pair<double, double> polygon_span(const std::vector<flume::Point>& poly, double x) {
+  double bottom = std::numeric_limits<double>::infinity(), top = -bottom;
   for (std::size_t k = 0; k < poly.size(); ++k) {
     const flume::Point& p = poly[k];
     const flume::Point& q = poly[(k + 1) % poly.size()];
     if (x < std::min(p.x, q.x) || x > std::max(p.x, q.x)) continue;
-    if (p.x == q.x) top = std::max(top, std::max(p.y, q.y));
-    else top = std::max(top, p.y + (x - p.x) / (q.x - p.x) * (q.y - p.y));
+    if (p.x == q.x) {
+      top = std::max(top, std::max(p.y, q.y));
+      continue;
+    }
+    const double y = p.y + (x - p.x) / (q.x - p.x) * (q.y - p.y);
+    bottom = std::min(bottom, y);
+    top = std::max(top, y);
   }
-  return top;
+  return {bottom, top};
 }
 
 // The bed the tank sees: the scene's bed polyline with every obstacle resting on it as part of it
@@ -38,13 +43,7 @@ std::function<double(double)> tank_bed(const flume::FlumeSpec& s) {
     for (int k = 0; k <= samples; ++k) {
       const double x = lo_x + (hi_x - lo_x) * (0.02 + 0.96 * k / samples);
       // The outline's lowest point above x must be on (or below) the bed.
-      double bottom = std::numeric_limits<double>::infinity();
-      for (std::size_t e = 0; e < o.polygon.size(); ++e) {
-        const flume::Point& p = o.polygon[e];
-        const flume::Point& q = o.polygon[(e + 1) % o.polygon.size()];
-        if (x < std::min(p.x, q.x) || x > std::max(p.x, q.x) || p.x == q.x) continue;
-        bottom = std::min(bottom, p.y + (x - p.x) / (q.x - p.x) * (q.y - p.y));
-      }
+      const double bottom = polygon_span(o.polygon, x).first;
       if (bottom > flume::bed_height(s.bed, x) + 0.01 * s.depth_m)
         throw ReferenceSceneError("obstacle '" + o.name + "' does not rest on the bed (water under it at x = " +
                                   std::to_string(x) + " m): the reference tank's bed is single-valued (a sigma-transformed grid)");
@@ -53,7 +52,7 @@ std::function<double(double)> tank_bed(const flume::FlumeSpec& s) {
   if (s.bed.empty() && s.obstacles.empty()) return {};
   return [bed = s.bed, obstacles = s.obstacles](double x) {
     double y = flume::bed_height(bed, x);
-    for (const auto& o : obstacles) y = std::max(y, polygon_top(o.polygon, x));
+    for (const auto& o : obstacles) y = std::max(y, polygon_span(o.polygon, x).second);
     return y;
   };
 }
@@ -207,7 +206,6 @@ ReferenceRun run_reference(const flume::FlumeSpec& s, const ReferenceOptions& op
     ++run.steps;
     // Health: finite, single-valued and not breaking.
     const auto& eta = tank.eta();
-    const std::vector<double> x = tank.node_x();
     const double slope = tank.max_slope();
     run.max_slope = std::max(run.max_slope, slope);
     bool finite = true;
@@ -222,7 +220,7 @@ ReferenceRun run_reference(const flume::FlumeSpec& s, const ReferenceOptions& op
         if (rise > steepest) { steepest = rise; worst = i; }
         if (!std::isfinite(rise)) break;
       }
-      run.failure_x_m = x[worst];
+      run.failure_x_m = tank.node_x()[worst];
       run.failure_time_s = tank.time();
       std::ostringstream why;
       if (!finite) why << "the surface became non-finite";

@@ -92,8 +92,12 @@ PistonSecondOrder piston_second_order(double depth_m, double period_s, double he
   std::vector<Complex> kn{Complex(k, 0.0)};
   for (double kappa : evanescent_wavenumbers(omega, h, modes, g)) kn.push_back(Complex(0.0, -kappa));
   const Complex Xc = -i * (0.5 * height_m / m1);
-  std::vector<Complex> a(kn.size());
-  for (std::size_t n = 0; n < kn.size(); ++n) a[n] = -omega * Xc * std::sinh(kn[n] * h) / (kn[n] * kn[n] * cosh_overlap(kn[n], kn[n], h));
+  std::vector<Complex> a(kn.size()), C(kn.size()), S(kn.size());  // C, S: cosh(k_n h), sinh(k_n h)
+  for (std::size_t n = 0; n < kn.size(); ++n) {
+    C[n] = std::cosh(kn[n] * h);
+    S[n] = std::sinh(kn[n] * h);
+    a[n] = -omega * Xc * S[n] / (kn[n] * kn[n] * cosh_overlap(kn[n], kn[n], h));
+  }
   // Second order at 2 omega. The paddle: phi2_x(0, z) = 2 i omega X2c - (1/2) Xc phi1_xx(0, z).
   // The surface: g phi2_z + phi2_tt = -d/dt |grad phi1|^2 + (1/g) phi1_t d/dz (phi1_tt + g phi1_z);
   // the pair (m, n)'s part of the right side, with C = cosh(k h), S = sinh(k h),
@@ -106,9 +110,8 @@ PistonSecondOrder piston_second_order(double depth_m, double period_s, double he
   for (std::size_t n = 0; n < kn.size(); ++n) rest += 0.5 * Xc * kn[n] * kn[n] * a[n] * cosh_overlap(k2, kn[n], h);
   for (std::size_t m = 0; m < kn.size(); ++m)
     for (std::size_t n = 0; n < kn.size(); ++n) {
-      const Complex Cm = std::cosh(kn[m] * h), Cn = std::cosh(kn[n] * h), Sm = std::sinh(kn[m] * h), Sn = std::sinh(kn[n] * h);
       const Complex F = i * omega * a[m] * a[n] *
-                        (kn[m] * kn[n] * (Cm * Cn - Sm * Sn) + 0.25 * (kn[n] * kn[n] * Cm / Cn + kn[m] * kn[m] * Cn / Cm));
+                        (kn[m] * kn[n] * (C[m] * C[n] - S[m] * S[n]) + 0.25 * (kn[n] * kn[n] * C[m] / C[n] + kn[m] * kn[m] * C[n] / C[m]));
       const Complex K = kn[m] + kn[n];
       const Complex B = F / (g * K * std::sinh(K * h) - 4.0 * omega * omega * std::cosh(K * h));
       rest += i * K * B * cosh_overlap(k2, K, h);
