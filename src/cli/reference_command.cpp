@@ -78,7 +78,8 @@ nlohmann::json summary_of(const flume::FlumeSpec& spec, const ReferenceArgs& arg
                {"steps_per_period", r.reference_period_s / r.dt_s},
                {"reference_wavelength_m", r.reference_wavelength_m},
                {"reference_period_s", r.reference_period_s},
-               {"bed_smoothing_m", r.bed_smoothing_m}};
+               {"bed_smoothing_m", r.bed_smoothing_m},
+               {"beach_strength_per_s", r.beach_strength_per_s}};
   j["steps"] = r.steps;
   j["simulated_time_s"] = r.steps * r.dt_s;
   j["wall_time_s"] = r.wall_time_s;
@@ -132,6 +133,9 @@ Action add_reference_command(CLI::App& app) {
   cmd->add_option("--bed-smoothing", args->options.bed_smoothing_m,
                   "Half-width over which the bed is smoothed [m] (default: two cells where the bed is not flat)")
       ->check(CLI::Range(0.0, 1e3));
+  cmd->add_option("--beach-strength", args->options.beach_strength_per_s,
+                  "The sponge's damping rate nu_max [1/s] (default: c_g ln(50) / its length, 2 % back from the far wall)")
+      ->check(CLI::Range(0.0, 1e4));
   cmd->add_option("--max-slope", args->options.max_slope, "Stop when the surface slope exceeds this (default 1)")
       ->check(CLI::Range(0.01, 100.0));
   cmd->add_flag("!--no-figures", args->figures, "Do not draw gauges.png");

@@ -14,7 +14,7 @@
 // (d/dt at fixed xi adds x_t d/dx, x_t = X'(t)(1 - xi)), integrated by the classical 4-stage
 // Runge-Kutta method. An absorber damps both conditions, -nu(x) (eta - its nu-weighted mean) and
 // -nu(x) phis (a numerical beach, Cao, Beck & Schultz 1993, made to conserve the water's
-// volume), with the SPH sponge's profile nu = nu_max s^2 (3 - 2 s).
+// volume), with the SPH sponge's profile nu = nu_max s^2 (3 - 2 s) (nu_max: reference_run.cpp).
 // Why this method: the flume's bed is single-valued and the scene's waves non-breaking, which
 // the sigma transform needs; it gives high-order accuracy with a sparse solve per stage, an
 // exact moving piston, any bed (smoothed), and costs seconds for the thesis's flumes. A

@@ -72,6 +72,17 @@ double reference_period(const flume::FlumeSpec& s) {
   return s.wavemaker.period_s;
 }
 
+// The scene's longest wave's period [s] (0 if it has none): the wave a beach finds hardest.
+double longest_period(const flume::FlumeSpec& s) {
+  if (s.wavemaker.type == flume::WavemakerSpec::Type::Piston && s.wavemaker.trajectory_t.empty() &&
+      s.wavemaker.signal == flume::WavemakerSpec::Signal::Multisine) {
+    double longest = 0;
+    for (const auto& c : s.wavemaker.components) longest = std::max(longest, c.period_s);
+    return longest;
+  }
+  return reference_period(s);
+}
+
 }  // namespace
 
 ReferenceRun run_reference(const flume::FlumeSpec& s, const ReferenceOptions& opt,
@@ -136,7 +147,23 @@ ReferenceRun run_reference(const flume::FlumeSpec& s, const ReferenceOptions& op
   if (s.absorber.type == Type::Sponge) {
     setup.absorber_start_m = s.length_m - s.absorber.length_m;
     setup.absorber_length_m = s.absorber.length_m;
-    setup.absorber_strength_per_s = s.absorber.strength_per_s;
+    // The numerical beach damps eta and phi at nu(x) (potential_tank.cpp), unlike the SPH
+    // sponge, which damps velocity: the scene's strength_per_s is the SPH's. Too strong a beach
+    // reflects from nu's gradient, too weak a one lets the far wall's reflection back: the round
+    // trip through it leaves exp(-nu_max L_s / c_g) of the wave (the profile averages 1/2). So
+    // nu_max = c_g ln(50) / L_s, 2 % back from the wall, at the scene's longest wave over the
+    // beach's still depth. Measured with 1 L beaches against the same tank with a 2 L one (the
+    // first harmonic over 3-11 m): thesis case 1 (nu L_s / c_g = 2.9 / 3.6 / 4.6) 4.8 / 3.0 /
+    // 3.8 % at worst, case 2 (2.2 / 3.3 / 3.9 / 4.6) 6.0 / 2.5 / 4.3 / 5.7 %; the SPH's own
+    // 2 omega (case 1: 16) reflects 15 %.
+    double nu = opt.beach_strength_per_s;
+    if (nu <= 0) {
+      const double beach_depth = d - (raw_bed ? raw_bed(setup.absorber_start_m) : 0.0);
+      const double T = longest_period(s) > 0 ? longest_period(s) : run.reference_period_s;
+      nu = waves::dispersion(beach_depth, T, g).group_celerity_mps * std::log(50.0) / s.absorber.length_m;
+    }
+    setup.absorber_strength_per_s = nu;
+    run.beach_strength_per_s = nu;
   }
   setup.cells = run.cells;
   setup.layers = opt.layers;

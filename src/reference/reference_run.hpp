@@ -23,6 +23,7 @@ struct ReferenceOptions {
   int cells = 0;                      // grid intervals along x (0: from points_per_wavelength)
   double bed_smoothing_m = -1;        // the bed's smoothing half-width (< 0: two cells where the bed is not flat)
   double max_slope = 1.0;             // the run stops when |d eta/dx| exceeds it (the wave breaks)
+  double beach_strength_per_s = 0;    // the sponge's nu_max (0: from its length, reference_run.cpp)
 };
 
 // Why a scene cannot be solved by the tank (a porous absorber, an obstacle off the bed, ...).
@@ -35,6 +36,7 @@ struct ReferenceRun {
   // The tank as built.
   int cells = 0, layers = 0, order = 0;
   double dx_m = 0, dt_s = 0, bed_smoothing_m = 0, reference_wavelength_m = 0, reference_period_s = 0;
+  double beach_strength_per_s = 0;  // the numerical beach's nu_max (0: no sponge)
   // Samples: gauges (eta above still water, per gauge), probes (u, v, p per probe), energy.
   std::vector<double> gauge_t;
   std::vector<std::vector<double>> gauge_eta;

@@ -1,8 +1,12 @@
 #include "studies/wave_validation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <mutex>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 #include "io/outputs.hpp"
 #include "io/plots.hpp"
@@ -29,9 +33,76 @@ struct Wave {
   double stokes2(double x, double t) const { return waves::stokes2_elevation(a, w.k, depth, w.k * x - w.omega * t); }
 };
 double wrap(double a) { return a - 2 * std::numbers::pi * std::round(a / (2 * std::numbers::pi)); }
+
+// A record sampled at times t (ascending), linearly interpolated at time tq (clamped).
+double sample_at(const std::vector<double>& t, const std::vector<double>& v, double tq) {
+  const auto it = std::lower_bound(t.begin(), t.end(), tq);
+  if (it == t.begin()) return v.front();
+  if (it == t.end()) return v.back();
+  const std::size_t i = static_cast<std::size_t>(it - t.begin());
+  const double w = (tq - t[i - 1]) / (t[i] - t[i - 1]);
+  return (1 - w) * v[i - 1] + w * v[i];
+}
+
+// The largest |eta_b - eta_a| at any gauge over the record of a (b interpolated to a's times).
+double largest_change(const reference::ReferenceRun& a, const reference::ReferenceRun& b) {
+  double worst = 0;
+  for (std::size_t g = 0; g < a.gauge_eta.size() && g < b.gauge_eta.size(); ++g)
+    for (std::size_t i = 0; i < a.gauge_t.size(); ++i)
+      worst = std::max(worst, std::abs(sample_at(b.gauge_t, b.gauge_eta[g], a.gauge_t[i]) - a.gauge_eta[g][i]));
+  return worst;
+}
 }  // namespace
 
-std::vector<GaugeComparison> compare_with_theory(const CaseResult& r) {
+std::string CaseReference::failure() const {
+  for (const auto* r : {&run, &finer_grid, &finer_step})
+    if (!r->ok) {
+      std::ostringstream s;
+      s.precision(3);
+      s << (r == &run ? "the reference tank" : r == &finer_grid ? "the reference tank on the halved grid" : "the reference tank at half the step")
+        << " stopped at t = " << r->failure_time_s << " s: " << r->failure;
+      return s.str();
+    }
+  return "";
+}
+
+CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, int jobs) {
+  CaseReference out;
+  out.convergence = convergence;
+  out.biesel_m = Wave(spec).a * 2;
+  const reference::ReferenceOptions base;
+  out.run = reference::run_reference(spec, base);
+  std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", "reference tank", out.run.cells, out.run.layers,
+               out.run.steps, out.run.wall_time_s, out.run.ok ? "ok" : ("STOPPED: " + out.run.failure).c_str());
+  if (!convergence || !out.run.ok) return out;
+  // Halving the grid: twice the cells and the layers; halving the step: dt_base / 2 divides the
+  // gauge interval exactly (reference_run.cpp fits dt to it), so ask for twice the steps of the
+  // base run's actual dt.
+  reference::ReferenceOptions grid = base, step = base;
+  grid.cells = 2 * out.run.cells;
+  grid.layers = 2 * out.run.layers;
+  step.steps_per_period = 2 * out.run.reference_period_s / out.run.dt_s;
+  std::mutex print;
+  auto solve = [&](reference::ReferenceRun& into, const reference::ReferenceOptions& o, const char* label) {
+    into = reference::run_reference(spec, o);
+    std::lock_guard<std::mutex> lock(print);
+    std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", label, into.cells, into.layers, into.steps,
+                 into.wall_time_s, into.ok ? "ok" : ("STOPPED: " + into.failure).c_str());
+  };
+  if (jobs >= 2) {
+    std::thread other([&] { solve(out.finer_step, step, "reference tank, half the time step"); });
+    solve(out.finer_grid, grid, "reference tank, grid halved");
+    other.join();
+  } else {
+    solve(out.finer_grid, grid, "reference tank, grid halved");
+    solve(out.finer_step, step, "reference tank, half the time step");
+  }
+  if (out.finer_grid.ok) out.grid_change = largest_change(out.run, out.finer_grid) / out.biesel_m;
+  if (out.finer_step.ok) out.step_change = largest_change(out.run, out.finer_step) / out.biesel_m;
+  return out;
+}
+
+std::vector<GaugeComparison> compare_with_theory(const CaseResult& r, const reference::ReferenceRun* ref) {
   std::vector<GaugeComparison> out;
   const auto& s = r.spec;
   const Wave wave(s);
@@ -79,6 +150,23 @@ std::vector<GaugeComparison> compare_with_theory(const CaseResult& r) {
     c.nrms_linear = std::sqrt(d_lin / n_lin);
     c.nrms_stokes2 = std::sqrt(d_st / n_st);
     c.ok = true;
+    if (ref && g < ref->gauge_eta.size() && !ref->gauge_t.empty() && ref->gauge_t.back() >= c.t_to_s - 1e-9) {
+      std::vector<double> eta_ref(r.t.size());
+      double d_ref = 0, n_ref = 0;
+      for (std::size_t i = 0; i < r.t.size(); ++i) {
+        eta_ref[i] = sample_at(ref->gauge_t, ref->gauge_eta[g], r.t[i]);
+        if (r.t[i] < c.t_from_s - 1e-9 || r.t[i] > c.t_to_s + 1e-9) continue;
+        d_ref += (r.eta[g][i] - eta_ref[i]) * (r.eta[g][i] - eta_ref[i]);
+        n_ref += eta_ref[i] * eta_ref[i];
+      }
+      const auto hr = waves::harmonic_analysis(r.t, eta_ref, T, c.t_from_s, c.t_to_s, 4);
+      c.H1_reference_m = 2 * hr.amplitude[0];
+      c.H1_over_reference = c.H1_m / c.H1_reference_m;
+      c.phase_vs_reference_rad = wrap(h.phase[0] - hr.phase[0]);
+      c.a2_reference_m = hr.amplitude[1];
+      c.nrms_reference = std::sqrt(d_ref / n_ref);
+      c.reference_ok = true;
+    }
     out.push_back(c);
   }
   return out;
@@ -95,7 +183,10 @@ nlohmann::json RunRecord::to_json() const {
   return {{"study", study}, {"label", label}, {"preset", preset}, {"case", thesis_case}, {"rows", rows},
           {"columns", columns}, {"h_over_dx", h_over_dx}, {"spacing_m", spacing_m}, {"particles", particles},
           {"steps", steps}, {"particle_steps", particle_steps}, {"wall_time_s", wall_time_s}, {"stable", stable},
-          {"H1_over_biesel_L", H1_over_biesel_L}, {"H1_error_L", H1_error_L}, {"phase_error_L_rad", phase_error_L_rad}, {"nrms_L", nrms_L}};
+          {"H1_over_biesel_L", H1_over_biesel_L}, {"H1_error_L", H1_error_L}, {"phase_error_L_rad", phase_error_L_rad}, {"nrms_L", nrms_L},
+          // NaN (no reference) is written as null
+          {"H1_over_reference_L", std::isfinite(H1_over_reference_L) ? nlohmann::json(H1_over_reference_L) : nlohmann::json()},
+          {"nrms_reference_L", std::isfinite(nrms_reference_L) ? nlohmann::json(nrms_reference_L) : nlohmann::json()}};
 }
 
 RunRecord RunRecord::from_json(const nlohmann::json& j) {
@@ -117,6 +208,9 @@ RunRecord RunRecord::from_json(const nlohmann::json& j) {
   r.H1_error_L = j.at("H1_error_L");
   r.phase_error_L_rad = j.at("phase_error_L_rad");
   r.nrms_L = j.at("nrms_L");
+  // Optional (runs.json of a study without the reference): absent or null is NaN.
+  for (auto [key, into] : {std::pair{"H1_over_reference_L", &r.H1_over_reference_L}, std::pair{"nrms_reference_L", &r.nrms_reference_L}})
+    if (j.contains(key) && !j.at(key).is_null()) *into = j.at(key).get<double>();
   return r;
 }
 
@@ -140,6 +234,44 @@ RunRecord record_of(const std::string& study, const CaseResult& r, const std::ve
     o.H1_error_L = std::abs(at->H1_over_biesel - 1);
     o.phase_error_L_rad = at->phase_error_rad;
     o.nrms_L = at->nrms_linear;
+    if (at->reference_ok) {
+      o.H1_over_reference_L = at->H1_over_reference;
+      o.nrms_reference_L = at->nrms_reference;
+    }
+  } else {
+    o.stable = false;
+  }
+  return o;
+}
+
+RunRecord record_of_reference(const std::string& study, const flume::FlumeSpec& spec, const CaseReference& ref) {
+  RunRecord o;
+  o.study = study;
+  o.label = "potential-flow reference tank";
+  o.preset = "reference";
+  o.thesis_case = spec.depth_m > 0.6 ? 1 : 2;
+  o.rows = ref.run.layers;
+  o.columns = ref.run.cells;
+  o.spacing_m = ref.run.dx_m;
+  o.steps = ref.run.steps;
+  o.wall_time_s = ref.run.wall_time_s;
+  o.stable = ref.run.ok;
+  // Its gauges as a run's: the comparison of CaseResult-shaped records.
+  CaseResult as_run;
+  as_run.spec = spec;
+  as_run.t = ref.run.gauge_t;
+  as_run.eta = ref.run.gauge_eta;
+  as_run.run.health.ok = ref.run.ok;
+  const auto g = compare_with_theory(as_run, ref.convergence && ref.finer_grid.ok ? &ref.finer_grid : nullptr);
+  if (const auto* at = gauge_at(g, 1.0); at && at->ok) {
+    o.H1_over_biesel_L = at->H1_over_biesel;
+    o.H1_error_L = std::abs(at->H1_over_biesel - 1);
+    o.phase_error_L_rad = at->phase_error_rad;
+    o.nrms_L = at->nrms_linear;
+    if (at->reference_ok) {
+      o.H1_over_reference_L = at->H1_over_reference;
+      o.nrms_reference_L = at->nrms_reference;
+    }
   } else {
     o.stable = false;
   }
@@ -161,7 +293,8 @@ void write_runs(StudyOutput& out, const std::vector<RunRecord>& runs) {
 }
 
 io::Figure elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
-                                    const std::vector<GaugeComparison>& g, bool stokes2) {
+                                    const std::vector<GaugeComparison>& g, bool stokes2,
+                                    const reference::ReferenceRun* ref) {
   const auto& s = r.spec;
   const double T = s.wavemaker.period_s, H = g.empty() ? 1 : g.front().biesel_m;
   const Wave wave(s);
@@ -174,9 +307,13 @@ io::Figure elevation_against_theory(const std::string& stem, const std::string& 
     if (g[k].ok)
       lab << ": H_1/H_B = " << g[k].H1_over_biesel << ", phase error " << g[k].phase_error_rad << " rad, NRMS "
           << g[k].nrms_linear;
+    if (g[k].reference_ok)
+      lab << "; against the reference: H_1 x " << g[k].H1_over_reference << ", phase " << g[k].phase_vs_reference_rad
+          << " rad, NRMS " << g[k].nrms_reference;
     io::Series band{"steady window", "filledcurves lc rgb '#40a040'"}, sph{"SPH", "lines lw 2 lc rgb '#1f5fbf'"},
         lin{"linear (Biesel, dispersion)", "lines lw 1.5 dt 2 lc rgb '#d04010'"},
-        st{"Stokes 2nd order", "lines lw 1.2 dt 3 lc rgb '#202020'"};
+        st{"Stokes 2nd order", "lines lw 1.2 dt 3 lc rgb '#202020'"},
+        pot{"potential-flow reference tank", "lines lw 1.5 lc rgb '#8a2be2'"};
     band.using_columns = "1:(-0.8):(1.2)";
     if (g[k].ok) { band.add(g[k].t_from_s / T, -0.8, 1.2); band.add(g[k].t_to_s / T, -0.8, 1.2); }
     for (std::size_t i = 0; k < r.eta.size() && i < r.t.size(); ++i) {
@@ -184,8 +321,11 @@ io::Figure elevation_against_theory(const std::string& stem, const std::string& 
       lin.add(r.t[i] / T, io::linear_theory_elevation(s, g[k].x_m, r.t[i]) / H);
       if (r.t[i] >= g[k].t_from_s) st.add(r.t[i] / T, wave.stokes2(g[k].x_m, r.t[i]) / H);
     }
+    if (ref && k < ref->gauge_eta.size())
+      for (std::size_t i = 0; i < ref->gauge_t.size(); ++i) pot.add(ref->gauge_t[i] / T, ref->gauge_eta[k][i] / H);
     io::Panel p{lab.str(), k + 1 == g.size() ? "t / T" : "", "{/Symbol h} / H_B", {}, {}, {band, sph, lin}};
     if (stokes2) p.series.push_back(st);
+    if (!pot.rows.empty()) p.series.push_back(pot);
     fig.panels.push_back(p);
   }
   return fig;

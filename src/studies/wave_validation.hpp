@@ -9,17 +9,36 @@
 // (front at the group celerity: x / c_g + ramp + T) and closes at the end of the record when
 // the far end is a sponge (its reflection, Kr ~ 0.03, is what the comparison then carries), or
 // when the wave reflected by a plain far wall arrives ((2 L_tank - x) / c_g); whole periods.
+//
+// The nonlinear reference (as the thesis compared with a BEM tank): the potential-flow reference
+// tank (src/reference) on the same scene, compared over the same window at every gauge.
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "reference/reference_run.hpp"
 #include "studies/study.hpp"
 
 namespace studies {
 
 std::string thesis_case_scene(int case_number);  // "studies/validation/case<N>.toml"
+
+// The reference tank on a case's scene and, when asked, its own convergence: the same scene
+// with the grid halved (twice the cells and twice the layers) and with the time step halved.
+// The change each makes is the largest |eta - eta_base| at any gauge over the whole record,
+// divided by Biesel's height (the test: below 1 %). The runs go `jobs` at a time.
+struct CaseReference {
+  reference::ReferenceRun run, finer_grid, finer_step;
+  bool convergence = false;  // finer_grid and finer_step ran
+  double biesel_m = 0;
+  double grid_change = NAN, step_change = NAN;  // fractions of biesel_m
+  bool ok() const { return run.ok && (!convergence || (finer_grid.ok && finer_step.ok)); }
+  std::string failure() const;  // why a run stopped, when !ok()
+};
+CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, int jobs);
 
 struct GaugeComparison {
   std::string gauge;
@@ -31,10 +50,18 @@ struct GaugeComparison {
   double a2_m = 0, a2_stokes_m = 0;  // second-harmonic amplitude, measured and Stokes's bound one
   double nrms_linear = 0;  // sqrt(sum (eta - eta_lin)^2 / sum eta_lin^2) over the window
   double nrms_stokes2 = 0;
+  // Against the reference tank's record at the same gauge over the same window (when given).
+  bool reference_ok = false;
+  double H1_reference_m = 0, H1_over_reference = 0;
+  double phase_vs_reference_rad = 0;  // SPH's first-harmonic phase minus the reference's; > 0: SPH lags
+  double a2_reference_m = 0;
+  double nrms_reference = 0;          // sqrt(sum (eta - eta_ref)^2 / sum eta_ref^2)
   bool ok = false;
   std::string why;  // when not ok
 };
-std::vector<GaugeComparison> compare_with_theory(const CaseResult& r);
+// A run's gauges against linear and Stokes theory and, with `reference`, against that run of the
+// reference tank (same scene and gauges; its samples interpolated to the run's gauge times).
+std::vector<GaugeComparison> compare_with_theory(const CaseResult& r, const reference::ReferenceRun* reference = nullptr);
 
 // The gauge nearest x = x_over_L wavelengths, or nullptr.
 const GaugeComparison* gauge_at(const std::vector<GaugeComparison>& g, double x_over_L);
@@ -53,16 +80,24 @@ struct RunRecord {
   double H1_error_L = 0;        // |H1 / H_Biesel - 1| there
   double phase_error_L_rad = 0;
   double nrms_L = 0;
+  // Against the reference tank at L (NaN when the study had none): H1 / H1_ref, and for a
+  // record of the reference itself (preset "reference") its base grid against the grid halved.
+  double H1_over_reference_L = NAN, nrms_reference_L = NAN;
   nlohmann::json to_json() const;
   static RunRecord from_json(const nlohmann::json& j);
 };
 RunRecord record_of(const std::string& study, const CaseResult& r, const std::vector<GaugeComparison>& g);
+// The record of a case's reference run (wall time, grid as rows = layers and columns = cells,
+// its height at L against Biesel and, with convergence, against its grid halved).
+RunRecord record_of_reference(const std::string& study, const flume::FlumeSpec& spec, const CaseReference& ref);
 void write_runs(StudyOutput& out, const std::vector<RunRecord>& runs);  // runs.json and runs.csv
 
 // Fig. 9 of the thesis: eta / H_B against t / T at each gauge, SPH and theory (linear, and
-// Stokes second order when `stokes2`), the steady window shaded; one panel per gauge.
+// Stokes second order when `stokes2`), the reference tank when given (as the thesis drew its BEM
+// solution), the steady window shaded; one panel per gauge.
 io::Figure elevation_against_theory(const std::string& stem, const std::string& title, const CaseResult& r,
-                                    const std::vector<GaugeComparison>& g, bool stokes2);
+                                    const std::vector<GaugeComparison>& g, bool stokes2,
+                                    const reference::ReferenceRun* reference = nullptr);
 
 
 }  // namespace studies
