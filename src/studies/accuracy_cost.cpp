@@ -2,7 +2,9 @@
 // of the sensitivity studies (smoothing-length, particle-count) and of study-validation from
 // their runs.json, and draws the first-harmonic height error at L against the wall time of
 // the run (log-log; two runs at a time on 2 cores, the last of a sweep on both once alone), the thesis's choices
-// marked, the cheapest run within 5 % and within 10 % labelled. It runs nothing itself:
+// marked, the cheapest run within 5 % and within 10 % labelled. The error against the
+// potential-flow reference tank first (case 2's nonlinear reference), then against Biesel and
+// against the finest modern run; the reference tank's own cost and convergence error beside. It runs nothing itself:
 // `make study-accuracy-cost` runs the three studies first when their results are missing.
 #include <algorithm>
 #include <cmath>
@@ -60,42 +62,55 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   const RunRecord* finest = nullptr;
   for (const auto& r : runs)
     if (r.stable && r.preset == "modern" && (!finest || r.particles > finest->particles)) finest = &r;
-  std::vector<double> err_biesel, err_finest;
+  // The reference tank's records (preset "reference"): its error against the reference is its
+  // own grid convergence (record_of_reference); against the finest SPH run it has none.
+  const auto is_tank = [](const RunRecord& r) { return r.preset == "reference"; };
+  std::vector<double> err_reference, err_biesel, err_finest;
   for (const auto& r : runs) {
+    err_reference.push_back(std::abs(r.H1_over_reference_L - 1));  // NaN without a reference
     err_biesel.push_back(r.H1_error_L);
-    err_finest.push_back(finest && &r != finest ? std::abs(r.H1_over_biesel_L / finest->H1_over_biesel_L - 1) : NAN);
+    err_finest.push_back(finest && &r != finest && !is_tank(r) ? std::abs(r.H1_over_biesel_L / finest->H1_over_biesel_L - 1) : NAN);
   }
   auto cheapest_within = [&](const std::vector<double>& err, double tol) -> const RunRecord* {
     for (std::size_t k = 0; k < runs.size(); ++k)
-      if (runs[k].stable && std::isfinite(err[k]) && err[k] <= tol) return &runs[k];
+      if (!is_tank(runs[k]) && runs[k].stable && std::isfinite(err[k]) && err[k] <= tol) return &runs[k];
     return nullptr;
   };
+  const RunRecord* tank = nullptr;
+  for (const auto& r : runs)
+    if (is_tank(r)) tank = &r;
 
   Verdict& v = out.verdict;
   std::ostream& csv = out.file("accuracy_cost.csv");
   csv << "study,label,preset,rows,columns,h_over_dx,particles,particle_steps,wall_time_s,stable,H1_over_biesel_L,"
-               "error_vs_biesel_percent,error_vs_finest_modern_percent,nrms_L,thesis_choice\n";
+               "error_vs_reference_tank_percent,error_vs_biesel_percent,error_vs_finest_modern_percent,nrms_L,"
+               "nrms_reference_L,thesis_choice\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& r = runs[k];
     csv << r.study << ",\"" << r.label << "\"," << r.preset << "," << r.rows << "," << r.columns << "," << r.h_over_dx
               << "," << r.particles << "," << r.particle_steps << "," << r.wall_time_s << "," << (r.stable ? 1 : 0) << ","
-              << r.H1_over_biesel_L << "," << 100 * err_biesel[k] << "," << 100 * err_finest[k] << "," << r.nrms_L << ","
-              << (thesis_choice(r) ? 1 : 0) << "\n";
+              << r.H1_over_biesel_L << "," << 100 * err_reference[k] << "," << 100 * err_biesel[k] << "," << 100 * err_finest[k]
+              << "," << r.nrms_L << "," << r.nrms_reference_L << "," << (thesis_choice(r) ? 1 : 0) << "\n";
   }
 
   // The figure: one panel per error measure, the cheapest runs within 5 % and 10 % labelled.
   std::ostringstream finest_name;
   if (finest) finest_name << describe(*finest);
   const std::vector<std::pair<std::string, const std::vector<double>*>> measures{
-      {"|H_1 / H_{Biesel} - 1| at L [%]", &err_biesel}, {"|H_1 / H_1(" + finest_name.str() + ") - 1| at L [%]", &err_finest}};
+      {"|H_1 / H_{1,ref} - 1| at L [%]", &err_reference},
+      {"|H_1 / H_{Biesel} - 1| at L [%]", &err_biesel},
+      {"|H_1 / H_1(" + finest_name.str() + ") - 1| at L [%]", &err_finest}};
+  const std::vector<std::string> panel_titles{"against the potential-flow reference tank (the tank: its grid halved)",
+                                              "against linear theory (Biesel)", "against the finest modern-preset run"};
   struct Family { std::string title, colour; int pt; std::function<bool(const RunRecord&)> in; };
   const std::vector<Family> families{
       {"thesis preset, particle count", "#1f5fbf", 7, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "particle-count"; }},
       {"thesis preset, smoothing length", "#6fa0ff", 5, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "smoothing-length"; }},
       {"thesis preset, validation", "#404040", 13, [](const RunRecord& r) { return r.preset == "thesis" && r.study == "validation"; }},
       {"modern preset", "#d04010", 9, [](const RunRecord& r) { return r.preset == "modern"; }},
+      {"potential-flow reference tank", "#8a2be2", 11, is_tank},
   };
-  io::Figure fig{"accuracy_cost", 1300, 1200,
+  io::Figure fig{"accuracy_cost", 1300, 1650,
                  "What accuracy costs: thesis case 2, first-harmonic height error at L against wall time (two runs at a "
                  "time on 2 cores; the last run of a sweep takes both once alone)",
                  {"set logscale xy", "set key outside right", "set yrange [0.1:100]", "set xrange [10:3000]"}};
@@ -103,7 +118,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   fig.report_width = 0.9;
   for (std::size_t pi = 0; pi < measures.size(); ++pi) {
     const auto& err = *measures[pi].second;
-    io::Panel p{pi == 0 ? "against linear theory (Biesel)" : "against the finest modern-preset run",
+    io::Panel p{panel_titles[pi],
                 pi + 1 == measures.size() ? "wall time of the run [s]" : "", measures[pi].first};
     const RunRecord* within5 = cheapest_within(err, 0.05);
     int label = 1;
@@ -137,17 +152,17 @@ void run(const StudyContext& ctx, StudyOutput& out) {
     fig.panels.push_back(p);
   }
 
-  for (std::size_t m = 0; m < 2; ++m) {
-    const auto& err = m == 0 ? err_biesel : err_finest;
-    const std::string against = m == 0 ? "Biesel" : "the finest modern run (" + finest_name.str() + ")";
+  for (std::size_t m = 0; m < 3; ++m) {
+    const auto& err = *measures[m].second;
+    const std::string against = m == 0 ? "the reference tank" : m == 1 ? "Biesel" : "the finest modern run (" + finest_name.str() + ")";
+    const std::string reference = m == 0 ? "potential-flow reference tank" : m == 1 ? "Biesel piston transfer function" : "self-convergence";
     double best = INFINITY;
     for (std::size_t k = 0; k < runs.size(); ++k)
-      if (runs[k].stable && std::isfinite(err[k])) best = std::min(best, err[k]);
+      if (!is_tank(runs[k]) && runs[k].stable && std::isfinite(err[k])) best = std::min(best, err[k]);
     for (double tol : {0.05, 0.10}) {
       std::ostringstream name;
       name << "some case-2 run is within " << std::lround(100 * tol) << " % of " << against << " at L";
-      v.metrics.push_back({name.str(), 100 * best, m == 0 ? "Biesel piston transfer function" : "self-convergence",
-                           100 * tol, best <= tol, "%"});
+      v.metrics.push_back({name.str(), 100 * best, reference, 100 * tol, best <= tol, "%"});
       std::ostringstream f;
       f.precision(3);
       if (const RunRecord* r = cheapest_within(err, tol))
@@ -163,10 +178,22 @@ void run(const StudyContext& ctx, StudyOutput& out) {
     if (thesis_choice(runs[k]) && runs[k].study == "particle-count") {
       std::ostringstream f;
       f.precision(3);
-      f << "The thesis's " << runs[k].columns << "x" << runs[k].rows << ": " << 100 * err_biesel[k] << " % from Biesel, "
-        << 100 * err_finest[k] << " % from the finest modern run, in " << std::lround(runs[k].wall_time_s) << " s";
+      f << "The thesis's " << runs[k].columns << "x" << runs[k].rows << ": " << 100 * err_reference[k]
+        << " % from the reference tank, " << 100 * err_biesel[k] << " % from Biesel, " << 100 * err_finest[k]
+        << " % from the finest modern run, in " << std::lround(runs[k].wall_time_s) << " s";
       v.findings.push_back(f.str());
     }
+  if (tank) {
+    std::ostringstream f;
+    f.precision(3);
+    f << "The potential-flow reference tank (" << tank->columns << " x " << tank->rows << " cells) solves case 2 in "
+      << tank->wall_time_s << " s on one core, its height at L within " << 100 * err_reference[static_cast<std::size_t>(tank - &runs[0])]
+      << " % of its own on the grid halved";
+    if (const RunRecord* r = cheapest_within(err_reference, 0.10))
+      f << "; the cheapest SPH run within 10 % of it takes " << std::lround(r->wall_time_s) << " s ("
+        << r->wall_time_s / tank->wall_time_s << " x the tank)";
+    v.findings.push_back(f.str());
+  }
 
   out.section_title = "Accuracy against cost";
   std::ostream& tex = out.section();
@@ -174,23 +201,38 @@ void run(const StudyContext& ctx, StudyOutput& out) {
          "and \\ref{sec:particle-count}: the first-harmonic height error at $L$ against the wall time of the run (two "
          "runs at a time on two cores, one thread each; the last run of a sweep takes both cores once it is alone, so "
          "its wall time understates its one-core cost, by about 20~\\% for the longest runs (case 2 modern at 15 per depth, thesis 750 x 15); a run served by the "
-         "run cache shows its original run's time). Case 2 is a strongly nonlinear wave (Ursell number 107): Biesel's linear height is not its exact "
-         "reference, so the error is also given against the finest modern-preset run (the self-convergence error, "
-         "what resolution and scheme cost).\n";
+         "run cache shows its original run's time). Case 2 is a strongly nonlinear wave (Ursell number 107): its "
+         "reference is the potential-flow reference tank on the same scene (Section~\\ref{sec:validation}), drawn with "
+         "its own cost and, as its error, the change its height at $L$ takes when its grid is halved. Biesel's linear "
+         "height and the finest modern-preset run (the self-convergence error, what resolution and scheme cost) follow.\n";
   out.figure(std::move(fig));
-  tex      << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrrr}\\toprule\n"
-         "run & study & particles & particle-steps & wall [s] & err.\\ Biesel [\\%] & err.\\ finest [\\%] & NRMS $L$\\\\\\midrule\n";
+  tex << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrrrr}\\toprule\n"
+         "run & study & particles & particle-steps & wall [s] & err.\\ ref.\\ [\\%] & err.\\ Biesel [\\%] & err.\\ finest [\\%] & "
+         "NRMS ref.\\ $L$\\\\\\midrule\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& r = runs[k];
-    tex << tex_escape(describe(r)) << (thesis_choice(r) ? " (thesis)" : "") << " & " << r.study << " & " << r.particles
-        << " & " << r.particle_steps << " & " << std::lround(r.wall_time_s) << " & ";
+    if (is_tank(r))
+      tex << "reference tank, " << r.columns << " x " << r.rows << " cells & " << r.study << " & & " << r.steps << " steps & "
+          << std::lround(r.wall_time_s) << " & ";
+    else
+      tex << tex_escape(describe(r)) << (thesis_choice(r) ? " (thesis)" : "") << " & " << r.study << " & " << r.particles
+          << " & " << r.particle_steps << " & " << std::lround(r.wall_time_s) << " & ";
     if (r.stable) {
-      tex << 100 * err_biesel[k] << " & ";
+      auto cell = [&](double e) {
+        if (std::isfinite(e)) tex << 100 * e;
+        else tex << "--";
+      };
+      cell(err_reference[k]);
+      tex << " & ";
+      cell(err_biesel[k]);
+      tex << " & ";
       if (std::isfinite(err_finest[k])) tex << 100 * err_finest[k];
-      else tex << "ref.";
-      tex << " & " << r.nrms_L;
+      else tex << (&r == finest ? "ref." : "--");
+      tex << " & ";
+      if (is_tank(r) || !std::isfinite(r.nrms_reference_L)) tex << "--";
+      else tex << r.nrms_reference_L;
     } else {
-      tex << "\\multicolumn{3}{c}{unstable}";
+      tex << "\\multicolumn{4}{c}{unstable}";
     }
     tex << "\\\\\n";
   }
@@ -198,7 +240,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
 }
 
 const bool registered = register_study(
-    {"accuracy-cost", "what accuracy costs in time: every case-2 run's height error against its wall time (runs nothing)", run, 42});
+    {"accuracy-cost", "what accuracy costs in time: every case-2 run's height error (against the reference tank, Biesel, the finest run) against its wall time, the tank's own cost beside (runs nothing)", run, 42});
 
 }  // namespace
 

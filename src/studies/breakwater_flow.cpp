@@ -3,16 +3,22 @@
 //   breakwater-surface:  elevation in front of (s3), over (crest) and behind (t1) the crest, with
 //                        linear theory's transmitted wave (Kt a_I, Mei & Black 1969), and the
 //                        harmonics the crest releases (harmonic analysis at every gauge), at
-//                        H/h1 = 0.1 (linear theory's range) and 0.3 (above it);
+//                        H/h1 = 0.1 (linear theory's range) and 0.3 (above it), against the
+//                        potential-flow reference tank on the same scene (the crest part of its
+//                        bed, corners rounded over two cells) on two grids, each harmonic judged
+//                        only where the tank's two grids agree;
 //   breakwater-velocity: particles coloured by speed with velocity vectors near the crest at four
 //                        phases of the last period, and the same frames as VTU.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
+#include <thread>
 
 #include "flume/flume.hpp"
 #include "io/plots.hpp"
+#include "reference/reference_run.hpp"
 #include "io/vtu_writer.hpp"
 #include "studies/breakwater.hpp"
 #include "waves/dispersion.hpp"
@@ -41,6 +47,34 @@ struct GaugeHarmonics {
   double mean;
 };
 
+// Harmonics at gauges s3 .. t3 (index 2 on) over the whole periods from regular_window_from_s.
+std::vector<GaugeHarmonics> harmonics_at_gauges(const flume::FlumeSpec& spec, const std::vector<double>& t,
+                                                const std::vector<std::vector<double>>& eta, double T) {
+  std::vector<GaugeHarmonics> out;
+  for (std::size_t gi = 2; gi < spec.gauges.size() && gi < eta.size(); ++gi) {
+    const auto h = waves::harmonic_analysis(t, eta[gi], T, regular_window_from_s, t.back() + 1e-9, harmonics);
+    out.push_back({spec.gauges[gi].name, spec.gauges[gi].x_m, h.amplitude, h.phase[0], h.mean});
+  }
+  return out;
+}
+
+// The mean amplitude of harmonic n (0-based) over the lee gauges t1 .. t3.
+double lee_mean(const std::vector<GaugeHarmonics>& g, int n) {
+  double sum = 0;
+  int count = 0;
+  for (const auto& x : g)
+    if (x.gauge[0] == 't') { sum += x.a[n]; ++count; }
+  return count ? sum / count : NAN;
+}
+
+// The reference tank on one wave height's scene, on two grids: 160 and 320 points per
+// fundamental wavelength over the crest (40 and 80 per third harmonic there), 12 layers.
+struct CrestReference {
+  reference::ReferenceRun fine, finer;
+  std::vector<GaugeHarmonics> fine_harmonics, finer_harmonics;
+  SpectralPoint separation;  // Kr and Kt of the finer run
+};
+
 void run_surface(const StudyContext& ctx, StudyOutput& out) {
   const Form form = ctx.form;
   std::vector<SurfaceRun> runs;
@@ -67,15 +101,49 @@ void run_surface(const StudyContext& ctx, StudyOutput& out) {
     v.particle_steps += r.particle_steps;
     sep.push_back(analyse_regular(r, crest));
     if (!r.run.health.ok) continue;
-    for (std::size_t gi = 2; gi < r.spec.gauges.size(); ++gi) {
-      const auto h = waves::harmonic_analysis(r.t, r.eta[gi], T, regular_window_from_s, r.t.back() + 1e-9, harmonics);
-      harm[k].push_back({r.spec.gauges[gi].name, r.spec.gauges[gi].x_m, h.amplitude, h.phase[0], h.mean});
-      const auto& g = harm[k].back();
+    harm[k] = harmonics_at_gauges(r.spec, r.t, r.eta, T);
+    for (const auto& g : harm[k])
       hcsv << '"' << runs[k].label << "\",\"" << runs[k].res->label << "\"," << g.gauge << "," << g.x_m << ","
                  << g.mean << "," << g.a[0] << "," << g.a[1] << "," << g.a[2] << "," << g.a[3] << ","
                  << g.a[0] / sep[k].incident_m << "," << g.a[1] / g.a[0] << "," << g.a[2] / g.a[0] << ","
                  << g.a[3] / g.a[0] << "\n";
+  }
+
+  // The reference tank for each wave height, on the scene of its first run (two grids at once;
+  // the quick form only the first).
+  std::map<double, CrestReference> refs;
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    if (refs.count(runs[k].h_over_h1) || !res[k].run.health.ok) continue;
+    CrestReference& c = refs[runs[k].h_over_h1];
+    reference::ReferenceOptions fine, finer;
+    fine.points_per_wavelength = 160;
+    finer.points_per_wavelength = 320;
+    const auto& spec = res[k].spec;
+    std::thread other;
+    if (form != Form::quick) other = std::thread([&] { c.finer = reference::run_reference(spec, finer); });
+    c.fine = reference::run_reference(spec, fine);
+    if (other.joinable()) other.join();
+    for (const auto* run : {&c.fine, &c.finer})
+      if (run->steps > 0)
+        std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", ("reference tank, " + runs[k].label).c_str(),
+                     run->cells, run->layers, run->steps, run->wall_time_s, run->ok ? "ok" : ("STOPPED: " + run->failure).c_str());
+    const reference::ReferenceRun& best = c.finer.steps > 0 ? c.finer : c.fine;
+    if (c.fine.ok) c.fine_harmonics = harmonics_at_gauges(spec, c.fine.gauge_t, c.fine.gauge_eta, T);
+    if (c.finer.ok) c.finer_harmonics = harmonics_at_gauges(spec, c.finer.gauge_t, c.finer.gauge_eta, T);
+    if (best.ok) {
+      CaseResult as_run;
+      as_run.spec = spec;
+      as_run.t = best.gauge_t;
+      as_run.eta = best.gauge_eta;
+      as_run.run.health.ok = true;
+      c.separation = analyse_regular(as_run, crest);
     }
+    for (const auto* hs : {&c.fine_harmonics, &c.finer_harmonics})
+      for (const auto& g : *hs)
+        hcsv << '"' << runs[k].label << "\",\"reference tank, " << (hs == &c.fine_harmonics ? c.fine.cells : c.finer.cells)
+             << " cells\"," << g.gauge << "," << g.x_m << "," << g.mean << "," << g.a[0] << "," << g.a[1] << "," << g.a[2] << ","
+             << g.a[3] << "," << (c.separation.ok ? g.a[0] / c.separation.incident_m : NAN) << "," << g.a[1] / g.a[0] << ","
+             << g.a[2] / g.a[0] << "," << g.a[3] / g.a[0] << "\n";
   }
 
   // Metrics: the runs in linear theory's range.
@@ -93,6 +161,43 @@ void run_surface(const StudyContext& ctx, StudyOutput& out) {
     v.metrics.push_back({"|transmitted first harmonic / (Kt a_I) - 1|, " + where, kt_err,
                          "Mei & Black (1969); target: within 10 % of Kt", kt_tol, kt_err <= kt_tol, ""});
   }
+  // Against the reference tank: the harmonics behind the crest (mean over t1-t3), harmonic n
+  // judged where the tank's two grids agree within 5 % (half the tolerance), else said.
+  constexpr double harmonic_tol = 0.10, reach = 0.05;
+  for (const auto& [h_over_h1, c] : refs) {
+    std::ostringstream f;
+    f.precision(3);
+    f << "The reference tank at H/h1 = " << h_over_h1 << " (" << c.fine.cells << " and " << c.finer.cells << " x "
+      << c.fine.layers << " cells, " << c.fine.wall_time_s << " and " << c.finer.wall_time_s << " s, volume drift "
+      << c.finer.volume_drift << ")";
+    if (!c.fine.ok || (form != Form::quick && !c.finer.ok)) {
+      const auto& failed = c.fine.ok ? c.finer : c.fine;
+      v.metrics.push_back({"reference tank runs, H/h1 = " + fixed(h_over_h1, 1), 0, "it stopped: " + failed.failure, 1, false, ""});
+      continue;
+    }
+    if (c.separation.ok)
+      f << ": Kr " << c.separation.Kr << ", Kt " << c.separation.Kt << " (linear theory " << c.separation.Kr_theory << ", "
+        << c.separation.Kt_theory << ")";
+    const auto& ref_h = c.finer_harmonics.empty() ? c.fine_harmonics : c.finer_harmonics;
+    for (int n = 0; n < 3; ++n) {
+      const double change = c.finer_harmonics.empty() ? NAN : std::abs(lee_mean(c.finer_harmonics, n) / lee_mean(c.fine_harmonics, n) - 1);
+      const bool reached = std::isfinite(change) && change <= reach;
+      f << "; harmonic " << n + 1 << " behind the crest " << 1000 * lee_mean(ref_h, n) << " mm";
+      if (std::isfinite(change)) f << " (grid halved: " << 100 * change << " %" << (reached ? ")" : ", not converged: not judged)");
+      for (std::size_t k = 0; k < res.size(); ++k) {
+        if (runs[k].h_over_h1 != h_over_h1 || harm[k].empty()) continue;
+        const double ratio = lee_mean(harm[k], n) / lee_mean(ref_h, n);
+        f << "; " << runs[k].res->label << " " << ratio << " x it";
+        if (reached)
+          v.metrics.push_back({"harmonic " + std::to_string(n + 1) + " behind the crest (t1-t3) / the reference tank's - 1, " +
+                                   runs[k].label + ", " + runs[k].res->label,
+                               100 * (ratio - 1), "potential-flow reference tank, same scene and window", 100 * harmonic_tol,
+                               std::abs(ratio - 1) <= harmonic_tol, "%"});
+      }
+    }
+    v.findings.push_back(f.str());
+  }
+
   // Findings: separation and harmonics per run.
   for (std::size_t k = 0; k < res.size(); ++k) {
     const auto& p = sep[k];
@@ -142,6 +247,20 @@ void run_surface(const StudyContext& ctx, StudyOutput& out) {
       for (std::size_t i = 0; i < res[k].t.size(); ++i)
         if (res[k].t[i] >= res[k].t.back() - 3 * T) sph.add(res[k].t[i], res[k].eta[gi][i]);
       panel.series.push_back(sph);
+      // The reference tank of this run's height, once per height.
+      const auto it = refs.find(runs[k].h_over_h1);
+      const bool first_of_height = std::find_if(runs.begin(), runs.begin() + static_cast<long>(k), [&](const SurfaceRun& o) {
+                                     return o.h_over_h1 == runs[k].h_over_h1;
+                                   }) == runs.begin() + static_cast<long>(k);
+      if (it != refs.end() && first_of_height) {
+        const auto& tank = it->second.finer.ok && it->second.finer.steps > 0 ? it->second.finer : it->second.fine;
+        if (tank.ok) {
+          io::Series pot{"reference tank, " + runs[k].label, "lines lw 1.5 dt 2 lc rgb '#8a2be2'"};
+          for (std::size_t i = 0; i < tank.gauge_t.size(); ++i)
+            if (tank.gauge_t[i] >= tank.gauge_t.back() - 3 * T) pot.add(tank.gauge_t[i], tank.gauge_eta[gi][i]);
+          panel.series.push_back(pot);
+        }
+      }
       // Linear theory's transmitted wave: amplitude Kt a_I (a_I this run's incident amplitude),
       // the phase of the run's own first harmonic at t1.
       if (panels[pi].first == "t1" && sep[k].ok && k == 0) {
@@ -188,13 +307,28 @@ void run_surface(const StudyContext& ctx, StudyOutput& out) {
     }
   }
 
+  for (const auto& [h_over_h1, c] : refs) {
+    const auto& hs = c.finer_harmonics.empty() ? c.fine_harmonics : c.finer_harmonics;
+    if (hs.empty() || !c.separation.ok) continue;
+    for (int n = 0; n < harmonics; ++n) {
+      io::Series d{"n = " + std::to_string(n + 1) + ", reference tank, H/h1 = " + fixed(h_over_h1, 1),
+                   std::string("linespoints dt ") + (h_over_h1 > 0.2 ? "4" : "2") + " pt " + std::to_string(point_types[n]) +
+                       " lc rgb '" + (h_over_h1 > 0.2 ? "#c080ff" : "#8a2be2") + "'"};
+      for (const auto& g : hs) d.add(g.x_m, g.a[n] / c.separation.incident_m);
+      along.series.push_back(d);
+    }
+  }
+
   out.section_title = "Submerged breakwater: free surface";
   std::ostream& tex = out.section();
   tex << "Regular waves of $T = " << T
       << "$~s ($\\omega^2 h/g = " << w.omega * w.omega * breakwater_depth_m / waves::standard_gravity
       << "$) over the crest $d/h = 0.5$, $B/h = 1$ (0.2~m high, 0.4~m wide, from 2.1~m) in the breakwater flume, at "
          "$H/h_1 = 0.1$ (linear theory's range) and $0.3$ (above it). Harmonics by least squares over the whole periods "
-         "from 20 to 30~s; Kr and Kt by Mansard \\& Funke at the seaward and lee gauges.\n";
+         "from 20 to 30~s; Kr and Kt by Mansard \\& Funke at the seaward and lee gauges. The potential-flow reference tank "
+         "solves the same scenes with the crest as part of its bed (its corners rounded over two cells: the method needs "
+         "a single-valued bed) on two grids, 160 and 320 points per wavelength over the crest; a harmonic behind the crest "
+         "is compared with it (within 10\\,\\%) only where the two grids agree within 5\\,\\%.\n";
   out.figure(std::move(surface));
   out.figure({"harmonics", 1100, 650, "", {}, {along}, "Harmonic amplitudes along the flume: the crest releases higher harmonics."});
   tex << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{llrrrrr}\\toprule\nrun & resolution & $K_r$ & $K_r^{th}$ & "
@@ -204,6 +338,11 @@ void run_surface(const StudyContext& ctx, StudyOutput& out) {
     tex << tex_escape(runs[k].label) << " & " << tex_escape(runs[k].res->label) << " & " << sep[k].Kr << " & "
         << sep[k].Kr_theory << " & " << sep[k].Kt << " & " << sep[k].Kt_theory << " & " << res[k].run.wall_time_s << "\\\\\n";
   }
+  for (const auto& [h_over_h1, c] : refs)
+    if (c.separation.ok)
+      tex << "H/h1 = " << h_over_h1 << " & reference tank, " << (c.finer.ok && c.finer.steps ? c.finer.cells : c.fine.cells)
+          << " cells & " << c.separation.Kr << " & " << c.separation.Kr_theory << " & " << c.separation.Kt << " & "
+          << c.separation.Kt_theory << " & " << (c.finer.steps ? c.finer.wall_time_s : c.fine.wall_time_s) << "\\\\\n";
   tex << "\\bottomrule\\end{tabular}\\caption{Reflection and transmission of the regular waves.}\\end{table}\n";
   out.preview("breakwater", "The breakwater studies' base scene as built ($d/h = 0.5$, $B/h = 1$, sponge; thesis Fig.~14).");
 }

@@ -4,8 +4,10 @@
 //   particle-count:   250 x 5, 400 x 8, 500 x 10 (the thesis's), 750 x 15 and (full form)
 //                     1000 x 20 with the thesis preset; the modern preset at 500 x 10 and (full)
 //                     750 x 15, 1000 x 20.
-// Metrics as study-validation (first-harmonic height and phase against linear theory, NRMS at
-// each gauge) plus wall time and particle-steps; runs.json feeds study-accuracy-cost.
+// Metrics as study-validation's for case 2: first-harmonic height, phase and NRMS at L against
+// the potential-flow reference tank on the same scene (Ursell 107: linear theory does not
+// apply; Biesel's height is reported beside it), plus wall time and particle-steps; runs.json
+// feeds study-accuracy-cost.
 #include <algorithm>
 #include <functional>
 #include <cmath>
@@ -42,6 +44,8 @@ Case case_of(const Variant& v) {
 }
 
 struct SweepOutcome {
+  CaseReference reference;  // the tank on case 2's scene (its convergence: study-validation)
+  std::vector<GaugeComparison> reference_cmp;  // the tank against theory
   std::vector<CaseResult> res;
   std::vector<std::vector<GaugeComparison>> cmp;
   std::vector<RunRecord> records;
@@ -52,50 +56,71 @@ SweepOutcome run_variants(const std::string& study, const std::vector<Variant>& 
   for (const Variant& v : vs) cases.push_back(case_of(v));
   SweepOutcome o;
   o.res = run_sweep(thesis_case_scene(2), cases, sweep);  // longest first, cores shared (run_sweep)
+  o.reference = reference_of_case(o.res.front().spec, false, sweep.jobs);
+  o.reference_cmp = compare_with_theory(o.res.front().spec, o.reference.run);
   for (const auto& r : o.res) {
-    o.cmp.push_back(compare_with_theory(r));
+    o.cmp.push_back(compare_with_theory(r, o.reference.run.ok ? &o.reference.run : nullptr));
     o.records.push_back(record_of(study, r, o.cmp.back()));
   }
   return o;
 }
 
-// Metrics of one run: stability, and at each gauge the height, phase and NRMS against theory.
-void add_metrics(Verdict& v, const CaseResult& r, const std::vector<GaugeComparison>& g) {
+// |H1 / H1_ref - 1| at L of a record: against the reference tank (NaN without one).
+double reference_error(const RunRecord& r) { return std::abs(r.H1_over_reference_L - 1); }
+
+// Metrics of one run: stability, and at L the height, phase and NRMS against the reference tank.
+void add_metrics(Verdict& v, const CaseResult& r, const std::vector<GaugeComparison>& g, const CaseReference& ref) {
   v.particle_steps += r.particle_steps;
   if (!r.run.health.ok) {
     v.metrics.push_back({"stable: " + r.c.label, 0, "the run finishes (" + r.run.health.detail + ")", 1, false, ""});
     return;
   }
   v.metrics.push_back({"stable: " + r.c.label, 1, "no NaN, no particle through a wall, density within bounds", 1, true, ""});
-  if (const auto* c = gauge_at(g, 1.0); c && c->ok) {
-    v.metrics.push_back({"first-harmonic height / Biesel - 1 at L, " + r.c.label, 100 * (c->H1_over_biesel - 1),
-                         "Biesel piston transfer function", 10, std::abs(c->H1_over_biesel - 1) <= 0.10, "%"});
-    v.metrics.push_back({"first-harmonic phase error at L, " + r.c.label, c->phase_error_rad,
-                         "linear dispersion relation (k x)", 0.2, std::abs(c->phase_error_rad) <= 0.2, "rad"});
-    v.metrics.push_back({"normalised RMS difference at L, " + r.c.label, c->nrms_linear, "linear theory", 0.25,
-                         c->nrms_linear <= 0.25, ""});
+  const auto* c = gauge_at(g, 1.0);
+  if (!c || !c->ok) return;
+  if (!c->reference_ok) {
+    v.metrics.push_back({"comparison with the reference tank at L, " + r.c.label, 0,
+                         ref.run.ok ? "no reference record over the window" : ref.failure(), 1, false, ""});
+    return;
   }
+  v.metrics.push_back({"first-harmonic height / the reference tank's - 1 at L, " + r.c.label, 100 * (c->H1_over_reference - 1),
+                       "potential-flow reference tank, same scene and window", 10, std::abs(c->H1_over_reference - 1) <= 0.10, "%"});
+  v.metrics.push_back({"first-harmonic phase against the reference tank at L, " + r.c.label, c->phase_vs_reference_rad,
+                       "potential-flow reference tank", 0.2, std::abs(c->phase_vs_reference_rad) <= 0.2, "rad"});
+  v.metrics.push_back({"normalised RMS difference from the reference tank at L, " + r.c.label, c->nrms_reference,
+                       "potential-flow reference tank over the steady window", 0.25, c->nrms_reference <= 0.25, ""});
 }
 
 std::string table_tex(const SweepOutcome& o, const std::string& first_column) {
   std::ostringstream t;
   t.precision(3);
-  t << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{lrrrrrrrr}\\toprule\n"
+  t << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{lrrrrrrrrr}\\toprule\n"
     << first_column
-    << " & $H_1/H_B$ at $0.5L$ & at $L$ & at $1.5L$ & phase err.\\ $L$ [rad] & NRMS $L$ & particles & "
+    << " & $H_1/H_B$ at $0.5L$ & at $L$ & at $1.5L$ & $H_1/H_{1,\\mathrm{ref}}$ at $L$ & phase [rad] & NRMS & particles & "
        "particle-steps & wall [s]\\\\\\midrule\n";
+  if (o.reference.run.ok) {
+    t << "reference tank & ";
+    for (double x : {0.5, 1.0, 1.5}) {
+      const auto* c = gauge_at(o.reference_cmp, x);
+      t << (c && c->ok ? c->H1_over_biesel : NAN) << " & ";
+    }
+    t << "1 & 0 & 0 & " << o.reference.run.cells << " x " << o.reference.run.layers << " cells & & "
+      << std::lround(o.reference.run.wall_time_s) << "\\\\\n";
+  }
   for (std::size_t k = 0; k < o.res.size(); ++k) {
     const auto& r = o.res[k];
     t << tex_escape(r.c.label) << " & ";
     if (!r.run.health.ok) {
-      t << "\\multicolumn{5}{c}{unstable: " << tex_escape(r.run.health.detail.substr(0, 60)) << "}";
+      t << "\\multicolumn{6}{c}{unstable: " << tex_escape(r.run.health.detail.substr(0, 60)) << "}";
     } else {
       for (double x : {0.5, 1.0, 1.5}) {
         const auto* c = gauge_at(o.cmp[k], x);
         t << (c && c->ok ? c->H1_over_biesel : NAN) << " & ";
       }
       const auto* c = gauge_at(o.cmp[k], 1.0);
-      t << (c && c->ok ? c->phase_error_rad : NAN) << " & " << (c && c->ok ? c->nrms_linear : NAN);
+      const bool ref = c && c->reference_ok;
+      t << (ref ? c->H1_over_reference : NAN) << " & " << (ref ? c->phase_vs_reference_rad : NAN) << " & "
+        << (ref ? c->nrms_reference : NAN);
     }
     t << " & " << r.particles << " & " << r.particle_steps << " & " << std::lround(r.run.wall_time_s) << "\\\\\n";
   }
@@ -108,7 +133,8 @@ void declare_section(StudyOutput& out, const std::string& title, const std::stri
                      const std::string& first_column, io::Figure heights) {
   out.section_title = title;
   out.section() << intro << "\n" << table_tex(o, first_column)
-                << "\\caption{First-harmonic height against Biesel at the three gauges, phase and NRMS at $L$, and cost.}"
+                << "\\caption{First-harmonic height against Biesel at the three gauges; height, phase and NRMS at $L$ against "
+                   "the potential-flow reference tank; cost.}"
                    "\\end{table}\n";
   heights.report_width = 0.8;
   out.figure(std::move(heights));
@@ -128,6 +154,11 @@ io::Figure heights_figure(const std::string& title, const std::string& xlabel, c
                "set object 1 rect from graph 0, first 0.9 to graph 1, first 1.1 fc rgb '#40a040' fs transparent solid 0.12 noborder"},
               {io::reference_curve("1", "Biesel (band: 10 %)")}};
   if (logx) p.settings.push_back("set logscale x");
+  // The reference tank's height at each gauge, a level line in that gauge's dash.
+  for (std::size_t gi = 0; gi < o.reference_cmp.size() && gi < 3; ++gi)
+    if (o.reference_cmp[gi].ok)
+      p.curves.push_back(fixed(o.reference_cmp[gi].H1_over_biesel, 4) + " with lines lw 1.5 dt " + std::to_string(gi + 1) +
+                         " lc rgb '#8a2be2' title " + io::gnuplot_quoted("reference tank, gauge " + o.reference_cmp[gi].gauge));
   for (std::size_t si = 0; si < series.size(); ++si)
     for (std::size_t gi = 0; gi < 3; ++gi) {
       io::Series pts;
@@ -145,21 +176,29 @@ io::Figure heights_figure(const std::string& title, const std::string& xlabel, c
 }
 
 void declare_tables(StudyOutput& out, const SweepOutcome& o) {
-  for (std::size_t k = 0; k < o.res.size(); ++k) add_metrics(out.verdict, o.res[k], o.cmp[k]);
+  for (std::size_t k = 0; k < o.res.size(); ++k) add_metrics(out.verdict, o.res[k], o.cmp[k], o.reference);
   write_runs(out, o.records);
   std::ostream& csv = out.file("comparison.csv");
-  csv << "run,gauge,x_over_L,periods,H1_over_biesel,phase_error_rad,a2_m,nrms_linear\n";
+  csv << "run,gauge,x_over_L,periods,H1_over_biesel,phase_error_rad,a2_m,nrms_linear,H1_over_reference,phase_vs_reference_rad,"
+         "nrms_reference\n";
+  auto row = [&](const std::string& label, const GaugeComparison& c) {
+    csv << '"' << label << "\"," << c.gauge << "," << c.x_over_L << "," << c.periods << "," << c.H1_over_biesel << ","
+        << c.phase_error_rad << "," << c.a2_m << "," << c.nrms_linear << ",";
+    if (c.reference_ok) csv << c.H1_over_reference << "," << c.phase_vs_reference_rad << "," << c.nrms_reference;
+    else csv << ",,";
+    csv << "\n";
+  };
+  for (const auto& c : o.reference_cmp) row("reference tank", c);
   for (std::size_t k = 0; k < o.res.size(); ++k)
-    for (const auto& c : o.cmp[k])
-      csv << '"' << o.res[k].c.label << "\"," << c.gauge << "," << c.x_over_L << "," << c.periods << "," << c.H1_over_biesel << ","
-          << c.phase_error_rad << "," << c.a2_m << "," << c.nrms_linear << "\n";
+    for (const auto& c : o.cmp[k]) row(o.res[k].c.label, c);
 }
 
-// The run of `o` whose height at L is nearest Biesel, among stable ones.
+// The run of `o` whose height at L is nearest the reference tank's, among stable ones.
 std::size_t best_run(const SweepOutcome& o, const std::function<bool(std::size_t)>& among) {
   std::size_t best = o.res.size();
   for (std::size_t k = 0; k < o.res.size(); ++k)
-    if (among(k) && o.records[k].stable && (best == o.res.size() || o.records[k].H1_error_L < o.records[best].H1_error_L))
+    if (among(k) && o.records[k].stable && std::isfinite(reference_error(o.records[k])) &&
+        (best == o.res.size() || reference_error(o.records[k]) < reference_error(o.records[best])))
       best = k;
   return best;
 }
@@ -185,8 +224,8 @@ void run_smoothing_length(const StudyContext& ctx, StudyOutput& out) {
   f.precision(3);
   if (b < o.res.size()) {
     const std::size_t b2 = best_run(o, [&](std::size_t k) { return k != b; });
-    f << "Nearest Biesel at L: " << o.res[b].c.label << " (height error " << 100 * o.records[b].H1_error_L << " %";
-    if (b2 < o.res.size()) f << "; next " << o.res[b2].c.label << ", " << 100 * o.records[b2].H1_error_L << " %";
+    f << "Nearest the reference tank at L: " << o.res[b].c.label << " (height error " << 100 * reference_error(o.records[b]) << " %";
+    if (b2 < o.res.size()) f << "; next " << o.res[b2].c.label << ", " << 100 * reference_error(o.records[b2]) << " %";
     f << "); the thesis found h = 1.2 dx best: ";
     std::size_t thesis = o.res.size();
     for (std::size_t k = 0; k < vs.size(); ++k)
@@ -194,8 +233,8 @@ void run_smoothing_length(const StudyContext& ctx, StudyOutput& out) {
     if (thesis == b) f << "this holds here";
     else if (thesis == o.res.size()) f << "that run did not finish";
     else {
-      const double gap = 100 * (std::abs(o.records[thesis].H1_error_L) - std::abs(o.records[b].H1_error_L));
-      f << "h = 1.2 dx is " << gap << " points further from Biesel, "
+      const double gap = 100 * (reference_error(o.records[thesis]) - reference_error(o.records[b]));
+      f << "h = 1.2 dx is " << gap << " points further from the reference, "
         << (gap <= height_reproducibility_points
                 ? "within the reproducibility of these heights (a rounding-level change of the computation moves them by up to "
                   "0.3 points at h >= 1.2 dx), so h = 1.2 dx and " + o.res[b].c.label + " are not distinguished here"
@@ -208,8 +247,9 @@ void run_smoothing_length(const StudyContext& ctx, StudyOutput& out) {
     g.precision(3);
     g << o.res[k].c.label << ": ";
     if (!o.res[k].run.health.ok) g << "unstable (" << o.res[k].run.health.detail << ")";
-    else g << "height error at L " << 100 * o.records[k].H1_error_L << " %, NRMS " << o.records[k].nrms_L << ", "
-           << std::lround(o.res[k].run.wall_time_s) << " s";
+    else g << "height at L " << 100 * (o.records[k].H1_over_reference_L - 1) << " % from the reference tank's ("
+           << 100 * (o.records[k].H1_over_biesel_L - 1) << " % from Biesel), NRMS " << o.records[k].nrms_reference_L
+           << " against the tank, " << std::lround(o.res[k].run.wall_time_s) << " s";
     v.findings.push_back(g.str());
   }
   std::ostringstream intro;
@@ -253,16 +293,16 @@ void run_particle_count(const StudyContext& ctx, StudyOutput& out) {
     if (b == o.res.size()) continue;
     std::ostringstream f;
     f.precision(3);
-    f << preset << " preset: nearest Biesel at L with " << vs[b].rows * 50 << " x " << vs[b].rows << " (height error "
-      << 100 * o.records[b].H1_error_L << " %, " << std::lround(o.res[b].run.wall_time_s) << " s); errors by count:";
+    f << preset << " preset: nearest the reference tank at L with " << vs[b].rows * 50 << " x " << vs[b].rows
+      << " (height error " << 100 * reference_error(o.records[b]) << " %, " << std::lround(o.res[b].run.wall_time_s)
+      << " s); H1 / H1_ref - 1 by count:";
     for (std::size_t k = 0; k < vs.size(); ++k)
       if (vs[k].preset == preset)
         f << " " << vs[k].rows * 50 << "x" << vs[k].rows << " "
-          << (o.records[k].stable ? 100 * o.records[k].H1_error_L : NAN) << " %";
+          << (o.records[k].stable ? 100 * (o.records[k].H1_over_reference_L - 1) : NAN) << " %";
     v.findings.push_back(f.str());
   }
-  // Case 2 is strongly nonlinear (Ursell 107): Biesel is not its exact reference. The finest
-  // modern run is the other yardstick (self-convergence).
+  // The finest modern run is the other yardstick (self-convergence: what refining still changes).
   std::size_t finest = vs.size();
   for (std::size_t k = 0; k < vs.size(); ++k)
     if (vs[k].preset == "modern" && o.records[k].stable && (finest == vs.size() || vs[k].rows > vs[finest].rows)) finest = k;

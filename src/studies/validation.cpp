@@ -93,6 +93,11 @@ void run(const StudyContext& ctx, StudyOutput& out) {
       f << "; halving its grid changes the gauges by at most " << 100 * ref.grid_change << " % of H_B ("
         << ref.finer_grid.wall_time_s << " s), halving its step by " << 100 * ref.step_change << " % ("
         << ref.finer_step.wall_time_s << " s)";
+      f << "; with its beach twice as long the first-harmonic height changes by";
+      for (std::size_t g = 0; g < ref.beach_change.size(); ++g)
+        f << (g ? ", " : " ") << -100 * ref.beach_change[g] << " %";
+      f << " at " << res[k].spec.gauges.front().name << " ... " << res[k].spec.gauges.back().name << " ("
+        << ref.longer_beach.wall_time_s << " s): what its 1 L beach returns, the tank's own uncertainty at the gauges";
     }
     v.findings.push_back(f.str());
   }
@@ -119,11 +124,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
     if (!ref.run.ok) continue;
     const std::size_t k = static_cast<std::size_t>(
         std::find_if(runs.begin(), runs.end(), [c = c](const Run& r) { return r.thesis_case == c; }) - runs.begin());
-    CaseResult as_run;
-    as_run.spec = res[k].spec;
-    as_run.t = ref.run.gauge_t;
-    as_run.eta = ref.run.gauge_eta;
-    for (const auto& g : compare_with_theory(as_run)) {
+    for (const auto& g : compare_with_theory(res[k].spec, ref.run)) {
       csv_row("case " + std::to_string(c) + ", reference tank", g);
       table << "case " << c << ", reference & " << g.gauge << " & ";
       if (g.ok)
@@ -236,7 +237,8 @@ void run(const StudyContext& ctx, StudyOutput& out) {
          "the same scene (\\texttt{sphflume reference}: fully nonlinear, inviscid, sigma-transformed finite differences), "
          "beside linear theory (Biesel's height, the dispersion relation's phase $kx$) and Stokes's second order. Case 1 "
          "is judged against linear theory and the tank, case 2 against the tank alone. The tank's own convergence: the "
-         "same scene with its grid halved (twice the cells and layers) and with its time step halved. Each gauge's steady "
+         "same scene with its grid halved (twice the cells and layers) and with its time step halved; what its beach "
+         "returns, from the same tank lengthened by a second beach length. Each gauge's steady "
          "window opens one period after the ramped front (at the group celerity) has passed and runs to the end of the "
          "record (a sponge ends the flume). Tolerances: height within 10\\,\\%, phase within 0.2~rad, normalised RMS "
          "difference within 0.25.\n"

@@ -55,11 +55,13 @@ double largest_change(const reference::ReferenceRun& a, const reference::Referen
 }  // namespace
 
 std::string CaseReference::failure() const {
-  for (const auto* r : {&run, &finer_grid, &finer_step})
+  for (const auto* r : {&run, &finer_grid, &finer_step, &longer_beach})
     if (!r->ok) {
       std::ostringstream s;
       s.precision(3);
-      s << (r == &run ? "the reference tank" : r == &finer_grid ? "the reference tank on the halved grid" : "the reference tank at half the step")
+      s << (r == &run ? "the reference tank" : r == &finer_grid ? "the reference tank on the halved grid"
+                                             : r == &finer_step ? "the reference tank at half the step"
+                                                                : "the reference tank with the longer beach")
         << " stopped at t = " << r->failure_time_s << " s: " << r->failure;
       return s.str();
     }
@@ -89,16 +91,35 @@ CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, 
     std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", label, into.cells, into.layers, into.steps,
                  into.wall_time_s, into.ok ? "ok" : ("STOPPED: " + into.failure).c_str());
   };
+  flume::FlumeSpec longer = spec;
+  if (spec.absorber.type == flume::AbsorberSpec::Type::Sponge) {
+    longer.length_m += spec.absorber.length_m;
+    longer.absorber.length_m *= 2;
+  }
+  auto solve_longer = [&] {
+    out.longer_beach = reference::run_reference(longer, base);
+    std::lock_guard<std::mutex> lock(print);
+    std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", "reference tank, beach twice as long",
+                 out.longer_beach.cells, out.longer_beach.layers, out.longer_beach.steps, out.longer_beach.wall_time_s,
+                 out.longer_beach.ok ? "ok" : ("STOPPED: " + out.longer_beach.failure).c_str());
+  };
   if (jobs >= 2) {
-    std::thread other([&] { solve(out.finer_step, step, "reference tank, half the time step"); });
+    std::thread other([&] {
+      solve(out.finer_step, step, "reference tank, half the time step");
+      solve_longer();
+    });
     solve(out.finer_grid, grid, "reference tank, grid halved");
     other.join();
   } else {
     solve(out.finer_grid, grid, "reference tank, grid halved");
     solve(out.finer_step, step, "reference tank, half the time step");
+    solve_longer();
   }
   if (out.finer_grid.ok) out.grid_change = largest_change(out.run, out.finer_grid) / out.biesel_m;
   if (out.finer_step.ok) out.step_change = largest_change(out.run, out.finer_step) / out.biesel_m;
+  if (out.longer_beach.ok && out.run.ok)
+    for (const auto& g : compare_with_theory(spec, out.run, &out.longer_beach))
+      out.beach_change.push_back(g.reference_ok ? g.H1_over_reference - 1 : NAN);
   return out;
 }
 
@@ -172,6 +193,17 @@ std::vector<GaugeComparison> compare_with_theory(const CaseResult& r, const refe
   return out;
 }
 
+std::vector<GaugeComparison> compare_with_theory(const flume::FlumeSpec& spec, const reference::ReferenceRun& tank,
+                                                 const reference::ReferenceRun* finer) {
+  CaseResult as_run;
+  as_run.spec = spec;
+  as_run.t = tank.gauge_t;
+  as_run.eta = tank.gauge_eta;
+  as_run.run.health.ok = tank.ok;
+  if (!tank.ok) as_run.run.health.detail = "the reference tank stopped: " + tank.failure;
+  return compare_with_theory(as_run, finer);
+}
+
 const GaugeComparison* gauge_at(const std::vector<GaugeComparison>& g, double x_over_L) {
   const GaugeComparison* best = nullptr;
   for (const auto& c : g)
@@ -214,6 +246,25 @@ RunRecord RunRecord::from_json(const nlohmann::json& j) {
   return r;
 }
 
+namespace {
+// A record's numbers at the gauge at 1 L (unstable when there is none).
+void fill_at_L(RunRecord& o, const std::vector<GaugeComparison>& g) {
+  const auto* at = gauge_at(g, 1.0);
+  if (!at || !at->ok) {
+    o.stable = false;
+    return;
+  }
+  o.H1_over_biesel_L = at->H1_over_biesel;
+  o.H1_error_L = std::abs(at->H1_over_biesel - 1);
+  o.phase_error_L_rad = at->phase_error_rad;
+  o.nrms_L = at->nrms_linear;
+  if (at->reference_ok) {
+    o.H1_over_reference_L = at->H1_over_reference;
+    o.nrms_reference_L = at->nrms_reference;
+  }
+}
+}  // namespace
+
 RunRecord record_of(const std::string& study, const CaseResult& r, const std::vector<GaugeComparison>& g) {
   RunRecord o;
   o.study = study;
@@ -229,18 +280,7 @@ RunRecord record_of(const std::string& study, const CaseResult& r, const std::ve
   o.particle_steps = r.particle_steps;
   o.wall_time_s = r.run.wall_time_s;
   o.stable = r.run.health.ok;
-  if (const auto* at = gauge_at(g, 1.0); at && at->ok) {
-    o.H1_over_biesel_L = at->H1_over_biesel;
-    o.H1_error_L = std::abs(at->H1_over_biesel - 1);
-    o.phase_error_L_rad = at->phase_error_rad;
-    o.nrms_L = at->nrms_linear;
-    if (at->reference_ok) {
-      o.H1_over_reference_L = at->H1_over_reference;
-      o.nrms_reference_L = at->nrms_reference;
-    }
-  } else {
-    o.stable = false;
-  }
+  fill_at_L(o, g);
   return o;
 }
 
@@ -256,25 +296,8 @@ RunRecord record_of_reference(const std::string& study, const flume::FlumeSpec& 
   o.steps = ref.run.steps;
   o.wall_time_s = ref.run.wall_time_s;
   o.stable = ref.run.ok;
-  // Its gauges as a run's: the comparison of CaseResult-shaped records.
-  CaseResult as_run;
-  as_run.spec = spec;
-  as_run.t = ref.run.gauge_t;
-  as_run.eta = ref.run.gauge_eta;
-  as_run.run.health.ok = ref.run.ok;
-  const auto g = compare_with_theory(as_run, ref.convergence && ref.finer_grid.ok ? &ref.finer_grid : nullptr);
-  if (const auto* at = gauge_at(g, 1.0); at && at->ok) {
-    o.H1_over_biesel_L = at->H1_over_biesel;
-    o.H1_error_L = std::abs(at->H1_over_biesel - 1);
-    o.phase_error_L_rad = at->phase_error_rad;
-    o.nrms_L = at->nrms_linear;
-    if (at->reference_ok) {
-      o.H1_over_reference_L = at->H1_over_reference;
-      o.nrms_reference_L = at->nrms_reference;
-    }
-  } else {
-    o.stable = false;
-  }
+  const auto g = compare_with_theory(spec, ref.run, ref.convergence && ref.finer_grid.ok ? &ref.finer_grid : nullptr);
+  fill_at_L(o, g);
   return o;
 }
 
@@ -305,15 +328,14 @@ io::Figure elevation_against_theory(const std::string& stem, const std::string& 
     lab.precision(3);
     lab << "gauge " << g[k].gauge << " (x = " << g[k].x_m << " m)";
     if (g[k].ok)
-      lab << ": H_1/H_B = " << g[k].H1_over_biesel << ", phase error " << g[k].phase_error_rad << " rad, NRMS "
-          << g[k].nrms_linear;
+      lab << ": linear H_1/H_B " << g[k].H1_over_biesel << ", phase " << g[k].phase_error_rad << ", NRMS " << g[k].nrms_linear;
     if (g[k].reference_ok)
-      lab << "; against the reference: H_1 x " << g[k].H1_over_reference << ", phase " << g[k].phase_vs_reference_rad
-          << " rad, NRMS " << g[k].nrms_reference;
+      lab << "; tank H_1 x " << g[k].H1_over_reference << ", phase " << g[k].phase_vs_reference_rad << ", NRMS "
+          << g[k].nrms_reference;
     io::Series band{"steady window", "filledcurves lc rgb '#40a040'"}, sph{"SPH", "lines lw 2 lc rgb '#1f5fbf'"},
         lin{"linear (Biesel, dispersion)", "lines lw 1.5 dt 2 lc rgb '#d04010'"},
         st{"Stokes 2nd order", "lines lw 1.2 dt 3 lc rgb '#202020'"},
-        pot{"potential-flow reference tank", "lines lw 1.5 lc rgb '#8a2be2'"};
+        pot{"potential-flow reference tank", "lines lw 1.5 lc rgb '#e09000'"};
     band.using_columns = "1:(-0.8):(1.2)";
     if (g[k].ok) { band.add(g[k].t_from_s / T, -0.8, 1.2); band.add(g[k].t_to_s / T, -0.8, 1.2); }
     for (std::size_t i = 0; k < r.eta.size() && i < r.t.size(); ++i) {

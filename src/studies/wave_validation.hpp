@@ -29,13 +29,17 @@ std::string thesis_case_scene(int case_number);  // "studies/validation/case<N>.
 // The reference tank on a case's scene and, when asked, its own convergence: the same scene
 // with the grid halved (twice the cells and twice the layers) and with the time step halved.
 // The change each makes is the largest |eta - eta_base| at any gauge over the whole record,
-// divided by Biesel's height (the issue's test: below 1 %). The runs go `jobs` at a time.
+// divided by Biesel's height (below 1 %). And what its beach returns: the same tank lengthened
+// by its sponge's length, the sponge twice as long (the gauges where they were): the change of
+// the first-harmonic height at each gauge over its steady window, the tank's own uncertainty
+// there. The runs go `jobs` at a time.
 struct CaseReference {
-  reference::ReferenceRun run, finer_grid, finer_step;
-  bool convergence = false;  // finer_grid and finer_step ran
+  reference::ReferenceRun run, finer_grid, finer_step, longer_beach;
+  bool convergence = false;  // finer_grid, finer_step and longer_beach ran
   double biesel_m = 0;
   double grid_change = NAN, step_change = NAN;  // fractions of biesel_m
-  bool ok() const { return run.ok && (!convergence || (finer_grid.ok && finer_step.ok)); }
+  std::vector<double> beach_change;             // per gauge: H1 / H1 with the longer beach - 1
+  bool ok() const { return run.ok && (!convergence || (finer_grid.ok && finer_step.ok && longer_beach.ok)); }
   std::string failure() const;  // why a run stopped, when !ok()
 };
 CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, int jobs);
@@ -62,6 +66,9 @@ struct GaugeComparison {
 // A run's gauges against linear and Stokes theory and, with `reference`, against that run of the
 // reference tank (same scene and gauges; its samples interpolated to the run's gauge times).
 std::vector<GaugeComparison> compare_with_theory(const CaseResult& r, const reference::ReferenceRun* reference = nullptr);
+// The same for a run of the reference tank itself (against `finer`, a finer run of it, if given).
+std::vector<GaugeComparison> compare_with_theory(const flume::FlumeSpec& spec, const reference::ReferenceRun& tank,
+                                                 const reference::ReferenceRun* finer = nullptr);
 
 // The gauge nearest x = x_over_L wavelengths, or nullptr.
 const GaugeComparison* gauge_at(const std::vector<GaugeComparison>& g, double x_over_L);

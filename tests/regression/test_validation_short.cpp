@@ -3,7 +3,10 @@
 //  - case 1 (linear, Ursell 4.7), modern preset, 10 per depth: first-harmonic height at L within
 //    10 % of Biesel (measured -5.4 %), phase within 0.2 rad of k x (-0.05), NRMS within 0.25
 //    (0.10); the free-surface profile over the steady flume has the dispersion relation's
-//    wavelength within 3 %;
+//    wavelength within 3 %; against the potential-flow reference tank on the same scene, the
+//    same bounds at every gauge (measured 2026-12-20: -0.8 / -1.7 / -2.8 %, -0.06 / -0.07 /
+//    -0.09 rad, NRMS 0.10 / 0.09 / 0.10), and the tank itself within 3 % of Biesel at L
+//    (its 1 L beach returns a few per cent; measured +0.8 %);
 //  - case 2, thesis preset: refining 250 x 5 to 400 x 8 brings the height at L nearer Biesel
 //    (convergence), and the coarse smoothing h = 0.8 dx at 250 x 5 stays stable.
 #define BOOST_TEST_MODULE validation_short
@@ -13,6 +16,7 @@
 #include <filesystem>
 
 #include "flume/gauges.hpp"
+#include "reference/reference_run.hpp"
 #include "studies/wave_validation.hpp"
 #include "waves/dispersion.hpp"
 
@@ -47,6 +51,21 @@ BOOST_FIXTURE_TEST_CASE(case1_modern_follows_linear_theory, InSource) {
   BOOST_TEST(std::abs(atL->phase_error_rad) <= 0.2);
   BOOST_TEST(atL->nrms_linear <= 0.25);
   BOOST_TEST(atL->periods >= 4);
+  // Against the reference tank, every gauge.
+  const auto tank = reference::run_reference(res[0].spec, reference::ReferenceOptions{});
+  BOOST_REQUIRE_MESSAGE(tank.ok, tank.failure);
+  for (const auto& c : studies::compare_with_theory(res[0], &tank)) {
+    BOOST_REQUIRE(c.reference_ok);
+    BOOST_TEST_MESSAGE("against the reference tank at " << c.gauge << ": H1 x " << c.H1_over_reference << ", phase "
+                                                        << c.phase_vs_reference_rad << " rad, NRMS " << c.nrms_reference);
+    BOOST_TEST(std::abs(c.H1_over_reference - 1) <= 0.10);
+    BOOST_TEST(std::abs(c.phase_vs_reference_rad) <= 0.2);
+    BOOST_TEST(c.nrms_reference <= 0.25);
+  }
+  const auto* tank_at_L = studies::gauge_at(studies::compare_with_theory(res[0].spec, tank), 1.0);
+  BOOST_REQUIRE(tank_at_L && tank_at_L->ok);
+  BOOST_TEST_MESSAGE("the reference tank at L: " << tank_at_L->H1_over_biesel << " x Biesel");
+  BOOST_TEST(std::abs(tank_at_L->H1_over_biesel - 1) <= 0.03);
   // Wavelength: mean spacing of the profile's up-crossings.
   std::vector<double> ups;
   for (std::size_t i = 1; i < x.size(); ++i)
@@ -97,5 +116,10 @@ BOOST_AUTO_TEST_CASE(run_record_round_trips_through_json) {
   BOOST_TEST(back.H1_error_L == 0.123);
   BOOST_TEST(back.H1_over_biesel_L == 0.877);
   BOOST_TEST(back.particles == 6000u);
+  BOOST_TEST(std::isnan(back.H1_over_reference_L));  // none: written as null, read back as NaN
+  r.H1_over_reference_L = 1.07;
+  r.nrms_reference_L = 0.2;
+  BOOST_TEST(studies::RunRecord::from_json(r.to_json()).H1_over_reference_L == 1.07);
+  BOOST_TEST(studies::RunRecord::from_json(r.to_json()).nrms_reference_L == 0.2);
   BOOST_CHECK_THROW(studies::RunRecord::from_json(nlohmann::json{{"study", "x"}}), nlohmann::json::exception);
 }
