@@ -164,7 +164,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
               "Standing wave in a closed basin: the antinode's elevation (sign turned so it starts upwards).", 0.85});
   out.figure({"rate", 1000, 650, "", {}, {rate},
               "The standing wave's amplitude decay rate against resolution, with Lamb's viscous rate for the "
-              "viscous check and the rate at which a progressive wave of the same length loses 1 % per wavelength.",
+              "viscous check and the rate at which a progressive wave of the same length loses 1~\\% per wavelength.",
               0.7});
 
   // The report's section.

@@ -111,9 +111,16 @@ std::string fixed(double v, int digits) {
 }
 
 std::string figure_tex(const std::string& study, const std::string& stem, const std::string& caption, double width) {
+  // A caption is LaTeX, but a bare % in it ("1 % per wavelength") would comment out the rest of
+  // the line, \end{figure} with it, and stop the report: it is escaped here.
+  std::string text;
+  for (std::size_t i = 0; i < caption.size(); ++i) {
+    if (caption[i] == '%' && (i == 0 || caption[i - 1] != '\\')) text += '\\';
+    text += caption[i];
+  }
   std::ostringstream t;
   t << "\\begin{figure}[htbp]\\centering\\includegraphics[width=" << width << "\\textwidth]{studies/" << study << "/" << stem
-    << ".pdf}\n\\caption{" << caption << "}\\end{figure}\n";
+    << ".pdf}\n\\caption{" << text << "}\\end{figure}\n";
   return t.str();
 }
 

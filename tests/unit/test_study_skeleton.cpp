@@ -116,3 +116,9 @@ BOOST_AUTO_TEST_CASE(every_shipped_study_is_described_and_in_the_report) {
   BOOST_TEST(sections.find("/wave-decay/") < sections.find("/open-boundary-type/"));
   BOOST_TEST(sections.find("/open-boundary-type/") < sections.find("/stability/"));
 }
+
+BOOST_AUTO_TEST_CASE(a_bare_percent_in_a_caption_is_escaped) {
+  // A bare % would comment out "}\end{figure}" and stop the report's LaTeX.
+  const auto tex = studies::figure_tex("s", "f", "loses 1 % per wavelength, 2~\\% already escaped");
+  BOOST_TEST(tex.find("loses 1 \\% per wavelength, 2~\\% already escaped}\\end{figure}") != std::string::npos);
+}
