@@ -94,7 +94,7 @@ void add_metrics(Verdict& v, const CaseResult& r, const std::vector<GaugeCompari
 std::string table_tex(const SweepOutcome& o, const std::string& first_column) {
   std::ostringstream t;
   t.precision(3);
-  t << "\\begin{table}[htbp]\\centering\\small\n\\begin{tabular}{lrrrrrrrrr}\\toprule\n"
+  t << "\\begin{table}[htbp]\\centering\\scriptsize\\setlength{\\tabcolsep}{3pt}\n\\begin{tabular}{lrrrrrrrrr}\\toprule\n"
     << first_column
     << " & $H_1/H_B$ at $0.5L$ & at $L$ & at $1.5L$ & $H_1/H_{1,\\mathrm{ref}}$ at $L$ & phase [rad] & NRMS & particles & "
        "particle-steps & wall [s]\\\\\\midrule\n";
