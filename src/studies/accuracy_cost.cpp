@@ -206,7 +206,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
          "its own cost and, as its error, the change its height at $L$ takes when its grid is halved. Biesel's linear "
          "height and the finest modern-preset run (the self-convergence error, what resolution and scheme cost) follow.\n";
   out.figure(std::move(fig));
-  tex << "\\begin{table}[htbp]\\centering\\scriptsize\\setlength{\\tabcolsep}{3pt}\n\\begin{tabular}{llrrrrrrr}\\toprule\n"
+  tex << "\\begin{table}[htbp]\\centering\\scriptsize\\setlength{\\tabcolsep}{3pt}\n\\resizebox{\\textwidth}{!}{\\begin{tabular}{llrrrrrrr}\\toprule\n"
          "run & study & particles & particle-steps & wall [s] & err.\\ ref.\\ [\\%] & err.\\ Biesel [\\%] & err.\\ finest [\\%] & "
          "NRMS ref.\\ $L$\\\\\\midrule\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -236,7 +236,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
     }
     tex << "\\\\\n";
   }
-  tex << "\\bottomrule\\end{tabular}\\caption{Every run, cheapest first.}\\end{table}\n";
+  tex << "\\bottomrule\\end{tabular}}\\caption{Every run, cheapest first.}\\end{table}\n";
 }
 
 const bool registered = register_study(
