@@ -11,7 +11,7 @@ STUDIES  = $(shell $(SPHFLUME) study --list 2>/dev/null | cut -d' ' -f1)
 # FULL=1: every study in its full form (adds the finest resolutions; hours).
 FORM     = $(if $(FULL),--full,)
 
-.PHONY: all deps build demo test test-sanitize fuzz bench previews report studies clean help
+.PHONY: all deps build demo test test-sanitize fuzz bench previews report studies plan clean help
 
 all: build
 
@@ -27,6 +27,8 @@ help:
 	@echo "make report    build $(OUT)/report/report.pdf (installs TeX on first use)"
 	@echo "make studies   run every study (standard forms; FULL=1: full forms, hours); make study-<name> runs one"
 	@echo "               (the studies: $(SPHFLUME) study --list)"
+	@echo "make plan      run nothing: every study's runs (FULL=1: full forms), which the run cache holds, and the"
+	@echo "               core-hours of the rest (sphflume study all --plan)"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -109,6 +111,10 @@ report: build
 # smoothing-length and particle-count, so it comes last and runs them first when missing.
 studies: build
 	@for s in $(filter-out accuracy-cost,$(STUDIES)) accuracy-cost; do $(MAKE) --no-print-directory study-$$s || exit 1; done
+
+# What `make studies` would run and cost, running nothing (FULL=1: the full forms).
+plan: build
+	@$(SPHFLUME) study all --plan --cache $(OUT)/cache/runs $(FORM)
 
 # A study's exit code 4 means it ran and some metric misses its tolerance: its verdict.json
 # says which; that is a result, not a failure of make.

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -13,9 +15,42 @@ namespace {
 struct StudyArgs {
   std::string name, out, cache = "out/cache/runs";
   std::string sections;
-  bool quick = false, full = false, list = false, no_cache = false;
+  bool quick = false, full = false, list = false, no_cache = false, plan = false;
   int jobs = 2;
 };
+// The plan of one study, printed: its runs, cached or not, and what the uncached ones cost
+// (SPH: particle-steps over the measured rate of their preset; the tank: from its grid).
+// Returns the estimated core-seconds still to run.
+double print_plan(const std::string& name, studies::Form form, const studies::SweepPlan& plan,
+                  const std::map<std::string, double>& rates) {
+  double to_run = 0, cached_s = 0;
+  int cached = 0;
+  std::printf("%s (%s form): %zu runs\n", name.c_str(), studies::form_name(form), plan.runs.size());
+  std::printf("  %-58s %-16s %10s %10s %8s %9s\n", "run", "solver", "size", "steps", "cached", "core-h");
+  for (const auto& r : plan.runs) {
+    double seconds = r.wall_time_s;
+    if (!r.cached) {
+      if (r.estimated_s > 0) {
+        seconds = r.estimated_s;
+      } else {
+        const std::string preset = r.solver.rfind("SPH, ", 0) == 0 ? r.solver.substr(5) : "";
+        const auto it = rates.count(preset) ? rates.find(preset) : rates.find("");
+        seconds = r.particle_steps / (it != rates.end() ? it->second : studies::default_particle_steps_per_s);
+      }
+      to_run += seconds;
+    } else {
+      ++cached;
+      cached_s += seconds;
+    }
+    std::printf("  %-58s %-16s %10zu %10.3g %8s %9.3f\n", r.label.substr(0, 58).c_str(), r.solver.substr(0, 16).c_str(), r.size,
+                r.steps, r.cached ? "yes" : "no", seconds / 3600);
+  }
+  std::printf("  to run: %.2f core-hours (%zu runs); in the run cache: %d runs (%.2f core-hours when they ran)\n",
+              to_run / 3600, plan.runs.size() - cached, cached, cached_s / 3600);
+  if (!plan.stopped.empty())
+    std::printf("  the plan stopped early (runs after this are not listed): %s\n", plan.stopped.c_str());
+  return to_run;
+}
 }  // namespace
 
 Action add_study_command(CLI::App& app) {
@@ -34,6 +69,10 @@ Action add_study_command(CLI::App& app) {
   s->add_option("--sections", a->sections, "Write FILE: the report's LaTeX that inputs every registered study's "
                                            "section.tex in report order (make report does), and exit");
   s->add_flag("--list", a->list, "List the studies, one a line: name, then what it reproduces");
+  s->add_flag("--plan", a->plan,
+              "Run nothing: list the runs the study (or `all`) would start, which the run cache already holds, "
+              "and the core-hours of the rest (SPH: particle-steps over the rate measured in the run cache for "
+              "their preset; the reference tank: from its grid)");
   return [a]() -> int {
     const auto& reg = studies::registry();
     if (!a->sections.empty()) {
@@ -49,6 +88,28 @@ Action add_study_command(CLI::App& app) {
         std::cout << name << std::string(width + 2 - name.size(), ' ') << study.summary << "\n";
       return a->list ? exit_ok : exit_bad_input;
     }
+    const studies::Form form = a->quick ? studies::Form::quick : a->full ? studies::Form::full : studies::Form::standard;
+    if (a->plan) {
+      const studies::SweepOptions sweep{a->jobs, a->no_cache ? "" : a->cache};
+      const auto rates = studies::measured_rates(sweep.run_cache);
+      std::vector<std::string> names;
+      if (a->name == "all")
+        for (const auto& [name, study] : reg) names.push_back(name);
+      else if (reg.count(a->name))
+        names.push_back(a->name);
+      else {
+        std::cerr << "sphflume study: no study named '" << a->name << "' (sphflume study --list; --plan also takes all)\n";
+        return exit_bad_input;
+      }
+      double total = 0;
+      for (const auto& n : names) total += print_plan(n, form, studies::plan_study(n, form, sweep), rates);
+      const auto all = rates.find("");
+      std::printf("rate: %s\n", all == rates.end() ? "no runs in the run cache; the default" : "measured in the run cache");
+      for (const auto& [preset, rate] : rates)
+        if (!preset.empty()) std::printf("  %-10s %.3g particle-steps per second\n", preset.c_str(), rate);
+      if (names.size() > 1) std::printf("all: %.2f core-hours to run\n", total / 3600);
+      return exit_ok;
+    }
     const auto it = reg.find(a->name);
     if (it == reg.end()) {
       std::cerr << "sphflume study: no study named '" << a->name << "' (sphflume study --list)\n";
@@ -57,7 +118,6 @@ Action add_study_command(CLI::App& app) {
     const std::string out = a->out.empty() ? "out/studies/" + a->name : a->out;
     std::filesystem::create_directories(out);
     const studies::SweepOptions sweep{a->jobs, a->no_cache ? "" : a->cache};
-    const studies::Form form = a->quick ? studies::Form::quick : a->full ? studies::Form::full : studies::Form::standard;
     return studies::run_study(a->name, out, form, sweep);
   };
 }

@@ -85,6 +85,11 @@ double longest_period(const flume::FlumeSpec& s) {
 
 }  // namespace
 
+double estimated_wall_time_s(const ReferenceRun& r) {
+  const double nodes = (r.cells + 1.0) * (r.layers + 1.0);
+  return 7e-6 * nodes * static_cast<double>(r.planned_steps) * std::pow(r.layers / 12.0, 1.4);
+}
+
 ReferenceRun run_reference(const flume::FlumeSpec& s, const ReferenceOptions& opt,
                            const std::function<void(double, double)>& progress) {
   using Type = flume::AbsorberSpec::Type;
@@ -216,6 +221,12 @@ ReferenceRun run_reference(const flume::FlumeSpec& s, const ReferenceOptions& op
   const auto start = std::chrono::steady_clock::now();
   auto wall = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const long total_steps = std::lround(s.duration_s / run.dt_s);
+  run.planned_steps = total_steps;
+  if (opt.plan_only) {
+    run.ok = false;
+    run.failure = "planned, not run";
+    return run;
+  }
   double last_progress = -1e9;
   for (long n = 0;; ++n) {
     if (due(n, gi)) sample_gauges();

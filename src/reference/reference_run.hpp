@@ -24,6 +24,7 @@ struct ReferenceOptions {
   double bed_smoothing_m = -1;        // the bed's smoothing half-width (< 0: two cells where the bed is not flat)
   double max_slope = 1.0;             // the run stops when |d eta/dx| exceeds it (the wave breaks)
   double beach_strength_per_s = 0;    // the sponge's nu_max (0: from its length, reference_run.cpp)
+  bool plan_only = false;             // build the grid and return, nothing run (ok false, "planned")
 };
 
 // Why a scene cannot be solved by the tank (a porous absorber, an obstacle off the bed, ...).
@@ -51,10 +52,16 @@ struct ReferenceRun {
   std::string failure;        // why it stopped early
   double failure_time_s = 0, failure_x_m = 0;
   long steps = 0;
+  long planned_steps = 0;     // duration / dt
   double wall_time_s = 0;
   double max_slope = 0;       // the steepest surface slope seen
   double volume_drift = 0;    // largest |V - V0| / V0 over the energy samples
 };
+
+// A run's estimated one-core wall time from its grid and steps: measured on this project's
+// machine (2026-12-20) at 6.5-7e-6 s per node and step with 12 layers, the sparse LU's cost
+// growing as layers^1.4 (24 layers: 1.8e-5).
+double estimated_wall_time_s(const ReferenceRun& planned);
 
 // Checks that the tank can model the scene (ReferenceSceneError if not) and runs it.
 // progress(fraction, wall seconds) is called every few steps.

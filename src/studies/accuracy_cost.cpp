@@ -36,6 +36,7 @@ std::string describe(const RunRecord& r) {
 }
 
 void run(const StudyContext& ctx, StudyOutput& out) {
+  if (ctx.sweep.plan) return;  // it runs nothing: nothing to plan
   const std::filesystem::path studies_dir = std::filesystem::path(ctx.dir).parent_path();
   std::vector<RunRecord> runs;
   for (const auto& s : sources) {

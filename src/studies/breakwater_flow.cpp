@@ -113,15 +113,19 @@ void run_surface(const StudyContext& ctx, StudyOutput& out) {
   // the quick form only the first).
   std::map<double, CrestReference> refs;
   for (std::size_t k = 0; k < res.size(); ++k) {
-    if (refs.count(runs[k].h_over_h1) || !res[k].run.health.ok) continue;
+    if (refs.count(runs[k].h_over_h1) || (!res[k].run.health.ok && !ctx.sweep.plan)) continue;
     CrestReference& c = refs[runs[k].h_over_h1];
     reference::ReferenceOptions fine, finer;
     fine.points_per_wavelength = 160;
     finer.points_per_wavelength = 320;
     const auto& spec = res[k].spec;
     std::thread other;
-    if (form != Form::quick) other = std::thread([&] { c.finer = reference::run_reference(spec, finer); });
-    c.fine = reference::run_reference(spec, fine);
+    const std::string label = "reference tank, " + runs[k].label;
+    if (form != Form::quick) {
+      if (ctx.sweep.plan) c.finer = run_reference_of_study(spec, finer, ctx.sweep, label + ", 320 per wavelength");
+      else other = std::thread([&] { c.finer = run_reference_of_study(spec, finer, ctx.sweep, label); });
+    }
+    c.fine = run_reference_of_study(spec, fine, ctx.sweep, label + ", 160 per wavelength");
     if (other.joinable()) other.join();
     for (const auto* run : {&c.fine, &c.finer})
       if (run->steps > 0)

@@ -56,7 +56,7 @@ SweepOutcome run_variants(const std::string& study, const std::vector<Variant>& 
   for (const Variant& v : vs) cases.push_back(case_of(v));
   SweepOutcome o;
   o.res = run_sweep(thesis_case_scene(2), cases, sweep);  // longest first, cores shared (run_sweep)
-  o.reference = reference_of_case(o.res.front().spec, false, sweep.jobs);
+  o.reference = reference_of_case(o.res.front().spec, false, sweep);
   o.reference_cmp = compare_with_theory(o.res.front().spec, o.reference.run);
   for (const auto& r : o.res) {
     o.cmp.push_back(compare_with_theory(r, o.reference.run.ok ? &o.reference.run : nullptr));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "io/outputs.hpp"
@@ -100,6 +101,25 @@ int run_study(const std::string& name, const std::string& dir, Form form, const 
     std::fprintf(stderr, "  %-4s %-60s %10.4g %s (tolerance %g, %s)\n", m.pass ? "PASS" : "MISS", m.name.c_str(), m.value,
                  m.unit.c_str(), m.tolerance, m.reference.c_str());
   return all ? 0 : 4;
+}
+
+SweepPlan plan_study(const std::string& name, Form form, const SweepOptions& sweep) {
+  const StudyDefinition& def = registry().at(name);
+  SweepPlan plan;
+  SweepOptions options = sweep;
+  options.plan = &plan;
+  const auto scratch = std::filesystem::temp_directory_path() /
+                       ("sphflume-plan-" + name + "-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  std::filesystem::create_directories(scratch);
+  StudyOutput out(name, form);
+  try {
+    def.run(StudyContext{scratch.string(), form, options}, out);
+  } catch (const std::exception& e) {
+    plan.stopped = e.what();
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(scratch, ec);
+  return plan;
 }
 
 std::string fixed(double v, int digits) {

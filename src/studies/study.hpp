@@ -111,6 +111,12 @@ std::string report_sections_tex(const std::string& studies_dir);
 // its verdict says what missed). Throws std::out_of_range for an unknown name.
 int run_study(const std::string& name, const std::string& out_dir, Form form, const SweepOptions& sweep);
 
+// `sphflume study NAME --plan`: the study's function run with a plan in its sweep options, so
+// that nothing is run and nothing written (its files go nowhere, a scratch directory is removed);
+// returns the runs it would start (studies/sweep.hpp, SweepPlan). Throws std::out_of_range for
+// an unknown name.
+SweepPlan plan_study(const std::string& name, Form form, const SweepOptions& sweep);
+
 // LaTeX for the sections: any text, escaped (io/tex.hpp).
 using io::tex_escape;
 // v with `digits` digits after the point (for reference texts and figure curves).

@@ -161,6 +161,35 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
                    out[k].run.health.ok ? "ok" : "UNSTABLE", cache_file[k].c_str());
     }
   }
+  if (options.plan) {
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      if (copy_of[k] != k) continue;
+      PlannedRun p;
+      p.label = out[k].c.label;
+      p.solver = "SPH, " + (out[k].spec.preset.empty() ? std::string("custom") : out[k].spec.preset);
+      p.cached = done[k];
+      if (done[k]) {
+        p.size = out[k].particles;
+        p.steps = static_cast<double>(out[k].run.steps + out[k].run.settle_steps);
+        p.wall_time_s = out[k].run.wall_time_s;
+      } else {
+        const flume::Flume fl(out[k].spec);
+        p.size = fl.fluid_count() + fl.wall_count();
+        p.steps = (out[k].spec.duration_s + out[k].spec.settle_s) / std::max(fl.solver().time_step_bound().dt, 1e-12);
+        out[k].run.health.ok = false;
+        out[k].run.health.detail = "planned, not run";
+      }
+      p.particle_steps = static_cast<double>(p.size) * p.steps;
+      options.plan->runs.push_back(p);
+    }
+    for (std::size_t k = 0; k < cases.size(); ++k)
+      if (copy_of[k] != k) {
+        const Case c = out[k].c;
+        out[k] = out[copy_of[k]];
+        out[k].c = c;
+      }
+    return out;
+  }
   // Longest runs first (cost ~ particles x steps, steps from the initial time-step bound), so the
   // last runs to finish are short ones; and a run left alone takes the cores its finished
   // neighbours gave up (results do not depend on the thread count: determinism test).
@@ -216,6 +245,47 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
       out[k].c = c;
     }
   return out;
+}
+
+std::map<std::string, double> measured_rates(const std::string& run_cache) {
+  std::map<std::string, std::pair<double, double>> sums;  // preset: particle-steps, seconds
+  std::error_code ec;
+  if (run_cache.empty() || !std::filesystem::is_directory(run_cache, ec)) return {};
+  for (const auto& entry : std::filesystem::directory_iterator(run_cache, ec)) {
+    if (entry.path().extension() != ".json") continue;
+    try {
+      std::ifstream in(entry.path());
+      const auto j = nlohmann::json::parse(in);
+      const double ps = j.at("particle_steps"), wall = j.at("wall_time_s");
+      if (!(wall > 0)) continue;
+      const std::string scene = j.at("scene");
+      const std::string key = "preset = \"";
+      const auto at = scene.find(key);
+      const std::string preset = at == std::string::npos ? "custom" : scene.substr(at + key.size(), scene.find('"', at + key.size()) - at - key.size());
+      for (const std::string& k : {preset, std::string()}) { sums[k].first += ps; sums[k].second += wall; }
+    } catch (const std::exception&) {
+      continue;  // not a cached run: ignored
+    }
+  }
+  std::map<std::string, double> rates;
+  for (const auto& [k, v] : sums) rates[k] = v.first / v.second;
+  return rates;
+}
+
+reference::ReferenceRun run_reference_of_study(const flume::FlumeSpec& spec, const reference::ReferenceOptions& options,
+                                               const SweepOptions& sweep, const std::string& label) {
+  if (!sweep.plan) return reference::run_reference(spec, options);
+  reference::ReferenceOptions only = options;
+  only.plan_only = true;
+  const auto planned = reference::run_reference(spec, only);
+  PlannedRun p;
+  p.label = label;
+  p.solver = "reference tank";
+  p.size = static_cast<std::size_t>((planned.cells + 1) * (planned.layers + 1));
+  p.steps = static_cast<double>(planned.planned_steps);
+  p.estimated_s = reference::estimated_wall_time_s(planned);
+  sweep.plan->runs.push_back(p);
+  return planned;
 }
 
 }  // namespace studies

@@ -2,11 +2,13 @@
 // each; the cores of finished runs go to those still running), with the run cache.
 #pragma once
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "flume/flume_spec.hpp"
 #include "flume/simulation.hpp"
+#include "reference/reference_run.hpp"
 
 namespace studies {
 
@@ -35,9 +37,38 @@ struct CaseResult {
   double particle_steps = 0;
 };
 
+// A study's runs as planned, not run (`sphflume study --plan`). With a plan in its options a
+// sweep runs nothing: it lists every run it would start, returns those the run cache holds as
+// they are and every other one as planned (health not ok, detail "planned, not run"), so the
+// study's analysis goes on to its next sweep and lists those too. The study's reference-tank
+// runs (run_reference_of_study) are listed the same way.
+struct PlannedRun {
+  std::string label;
+  std::string solver;       // "SPH, <preset>" or "reference tank"
+  std::size_t size = 0;     // particles (SPH) or grid nodes (reference tank)
+  double steps = 0;         // cached: as run; else estimated (duration / the initial time-step bound)
+  bool cached = false;
+  double wall_time_s = 0;   // cached: as measured; else 0
+  double particle_steps = 0;
+  double estimated_s = 0;   // the reference tank's one-core estimate from its grid (SPH: 0, the rate decides)
+};
+struct SweepPlan {
+  std::vector<PlannedRun> runs;
+  std::string stopped;  // the study's analysis stopped here (its later runs are not listed)
+};
+
+// The SPH's measured cost on this machine: particle-steps per wall second of every run in the
+// run cache, per preset (the scene's [scene] preset), and over all ("" key). A run of a sweep
+// has one core while others run, so this is close to a per-core rate.
+std::map<std::string, double> measured_rates(const std::string& run_cache);
+// Without any: 1.5e6 particle-steps per second, the modern preset's in the studies of
+// 2026-12-20 on this project's machine (0.7-3e6 run by run, two at a time on 2 cores).
+constexpr double default_particle_steps_per_s = 1.5e6;
+
 struct SweepOptions {
   int jobs = 2;           // concurrent runs; the cores of finished runs go to those still running
   std::string run_cache;  // directory of cached runs (out/cache/runs); empty: no cache
+  SweepPlan* plan = nullptr;  // not null: plan, do not run (above)
 };
 
 // Runs every case of the sweep, longest first, `jobs` at a time, printing one line per finished
@@ -53,6 +84,11 @@ struct SweepOptions {
 using FrameHook = std::function<void(std::size_t, const flume::Flume&, int)>;
 std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases,
                                   const SweepOptions& options, const FrameHook& on_frame = {});
+// A reference-tank run of a study (src/reference): run, or listed in options.plan and returned
+// as planned (ok false, failure "planned, not run").
+reference::ReferenceRun run_reference_of_study(const flume::FlumeSpec& spec, const reference::ReferenceOptions& options,
+                                               const SweepOptions& sweep, const std::string& label);
+
 inline std::vector<CaseResult> run_sweep(const std::string& base_scene, const std::vector<Case>& cases, int jobs,
                                          const FrameHook& on_frame = {}) {
   return run_sweep(base_scene, cases, SweepOptions{jobs, ""}, on_frame);

@@ -72,7 +72,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   for (std::size_t k = 0; k < res.size(); ++k) {
     const int c = runs[k].thesis_case;
     if (refs.count(c)) continue;
-    refs[c] = reference_of_case(res[k].spec, form != Form::quick, ctx.sweep.jobs);
+    refs[c] = reference_of_case(res[k].spec, form != Form::quick, ctx.sweep);
     const CaseReference& ref = refs[c];
     const std::string which = "case " + std::to_string(c);
     records.push_back(record_of_reference("validation", res[k].spec, ref));

@@ -158,14 +158,17 @@ void run_profiles(const StudyContext& ctx, StudyOutput& out) {
     const auto& r = res.front();
     v.particle_steps += r.particle_steps;
     const std::string which = "case " + std::to_string(c);
+    // The reference tank on the same scene and duration, its surface kept every gauge interval
+    // (listed, not run, in a plan).
+    flume::FlumeSpec ref_spec = r.spec;
+    ref_spec.output.frame_interval_s = ref_spec.output.gauge_interval_s;
+    const auto tank = r.run.health.ok || ctx.sweep.plan
+                          ? run_reference_of_study(ref_spec, reference::ReferenceOptions{}, ctx.sweep, "reference tank, " + which)
+                          : reference::ReferenceRun{};
     if (!r.run.health.ok) {
       v.metrics.push_back({"stable: " + which, 0, "the run finishes (" + r.run.health.detail + ")", 1, false, ""});
       continue;
     }
-    // The reference tank on the same scene and duration, its surface kept every gauge interval.
-    flume::FlumeSpec ref_spec = r.spec;
-    ref_spec.output.frame_interval_s = ref_spec.output.gauge_interval_s;
-    const auto tank = reference::run_reference(ref_spec, reference::ReferenceOptions{});
     const ProfileRecord ref = tank.ok ? reference_profiles(tank, rec) : ProfileRecord{};
     for (const auto& [source, record] : {std::pair<const char*, const ProfileRecord*>{"SPH", &rec}, {"reference", &ref}})
       for (const auto& p : record->profiles)

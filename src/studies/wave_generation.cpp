@@ -39,8 +39,12 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   for (std::size_t c = 0; c < 2; ++c) {
     reference::ReferenceOptions opt;
     opt.points_per_wavelength = 80;  // 40 per free second-harmonic wavelength
-    const auto ref = reference::run_reference(res[c].spec, opt);
-    if (!ref.ok) throw std::runtime_error("the reference tank stopped: " + ref.failure);
+    const auto ref = run_reference_of_study(res[c].spec, opt, ctx.sweep, "reference tank, order " + std::to_string(c + 1));
+    if (ctx.sweep.plan) continue;  // listed, not run
+    if (!ref.ok) {
+      out.verdict.metrics.push_back({"reference tank runs, order " + std::to_string(c + 1), 0, "it stopped: " + ref.failure, 1, false, ""});
+      return;
+    }
     const auto split = flume::second_harmonic_along_flume(res[c].spec, ref.gauge_t, ref.gauge_eta, t_from, 4);
     reference_splits.push_back(split);
     const std::string label = "reference, order " + std::to_string(c + 1);
@@ -53,6 +57,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
     sum << '"' << label << "\"," << split.mean_first_m << ',' << split.bound_m << ',' << split.free_m << ',' << split.rms_residual_m
         << ',' << split.theory_bound_m << ',' << split.theory_free_first_order_m << "\n";
   }
+  if (ctx.sweep.plan) return;  // every run listed
   for (const auto& r : res) {
     out.verdict.particle_steps += r.particle_steps;
     const auto s = flume::second_harmonic_along_flume(r.spec, r.t, r.eta, t_from, 4);

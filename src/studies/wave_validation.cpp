@@ -68,15 +68,17 @@ std::string CaseReference::failure() const {
   return "";
 }
 
-CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, int jobs) {
+CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, const SweepOptions& sweep) {
+  const int jobs = sweep.plan ? 1 : sweep.jobs;
   CaseReference out;
   out.convergence = convergence;
   out.biesel_m = Wave(spec).a * 2;
   const reference::ReferenceOptions base;
-  out.run = reference::run_reference(spec, base);
-  std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", "reference tank", out.run.cells, out.run.layers,
-               out.run.steps, out.run.wall_time_s, out.run.ok ? "ok" : ("STOPPED: " + out.run.failure).c_str());
-  if (!convergence || !out.run.ok) return out;
+  out.run = run_reference_of_study(spec, base, sweep, "reference tank: " + spec.name);
+  if (!sweep.plan)
+    std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", "reference tank", out.run.cells, out.run.layers,
+                 out.run.steps, out.run.wall_time_s, out.run.ok ? "ok" : ("STOPPED: " + out.run.failure).c_str());
+  if (!convergence || (!out.run.ok && !sweep.plan)) return out;
   // Halving the grid: twice the cells and the layers; halving the step: dt_base / 2 divides the
   // gauge interval exactly (reference_run.cpp fits dt to it), so ask for twice the steps of the
   // base run's actual dt.
@@ -86,7 +88,8 @@ CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, 
   step.steps_per_period = 2 * out.run.reference_period_s / out.run.dt_s;
   std::mutex print;
   auto solve = [&](reference::ReferenceRun& into, const reference::ReferenceOptions& o, const char* label) {
-    into = reference::run_reference(spec, o);
+    into = run_reference_of_study(spec, o, sweep, std::string(label) + ": " + spec.name);
+    if (sweep.plan) return;
     std::lock_guard<std::mutex> lock(print);
     std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", label, into.cells, into.layers, into.steps,
                  into.wall_time_s, into.ok ? "ok" : ("STOPPED: " + into.failure).c_str());
@@ -97,7 +100,8 @@ CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, 
     longer.absorber.length_m *= 2;
   }
   auto solve_longer = [&] {
-    out.longer_beach = reference::run_reference(longer, base);
+    out.longer_beach = run_reference_of_study(longer, base, sweep, "reference tank, beach twice as long: " + spec.name);
+    if (sweep.plan) return;
     std::lock_guard<std::mutex> lock(print);
     std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", "reference tank, beach twice as long",
                  out.longer_beach.cells, out.longer_beach.layers, out.longer_beach.steps, out.longer_beach.wall_time_s,

@@ -42,7 +42,7 @@ struct CaseReference {
   bool ok() const { return run.ok && (!convergence || (finer_grid.ok && finer_step.ok && longer_beach.ok)); }
   std::string failure() const;  // why a run stopped, when !ok()
 };
-CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, int jobs);
+CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, const SweepOptions& sweep);
 
 struct GaugeComparison {
   std::string gauge;

@@ -102,7 +102,7 @@ BOOST_AUTO_TEST_CASE(every_shipped_study_is_described_and_in_the_report) {
   std::set<int> places;
   std::size_t shipped = 0;
   for (const auto& [name, d] : registry()) {
-    if (name == "tiny-test-study") continue;
+    if (name.rfind("tiny-", 0) == 0) continue;  // this test's own studies
     ++shipped;
     BOOST_TEST_CONTEXT(name) {
       BOOST_TEST(!d.summary.empty());
@@ -121,4 +121,35 @@ BOOST_AUTO_TEST_CASE(a_bare_percent_in_a_caption_is_escaped) {
   // A bare % would comment out "}\end{figure}" and stop the report's LaTeX.
   const auto tex = studies::figure_tex("s", "f", "loses 1 % per wavelength, 2~\\% already escaped");
   BOOST_TEST(tex.find("loses 1 \\% per wavelength, 2~\\% already escaped}\\end{figure}") != std::string::npos);
+}
+
+namespace {
+// A study with runs: two cases of the demo scene (one repeated) and a reference-tank run.
+std::string planned_detail;  // what the study's analysis saw of its planned run
+void sweeping_study(const StudyContext& ctx, StudyOutput& out) {
+  const std::string scene = std::string(SPHFLUME_SOURCE_DIR) + "/scenes/demo.toml";
+  const std::vector<Case> cases{{"short", {"scene.duration_s=2"}}, {"short again", {"scene.duration_s=2"}}};
+  const auto res = run_sweep(scene, cases, ctx.sweep);
+  planned_detail = res[1].run.health.detail;
+  const auto tank = run_reference_of_study(res[0].spec, reference::ReferenceOptions{}, ctx.sweep, "the tank");
+  out.verdict.metrics.push_back({"tank", tank.ok ? 1.0 : 0.0, "", 1, tank.ok, ""});
+}
+const bool registered_sweeping = register_study({"tiny-sweeping-study", "the plan's own test", sweeping_study, 1001});
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_plan_lists_the_runs_and_runs_nothing) {
+  Dir d;
+  const auto plan = plan_study("tiny-sweeping-study", Form::standard, SweepOptions{2, (d.path / "cache").string()});
+  BOOST_TEST(plan.stopped.empty());
+  BOOST_REQUIRE(plan.runs.size() == 2u);  // the repeated case once, and the tank
+  BOOST_TEST(plan.runs[0].label == "short");
+  BOOST_TEST(!plan.runs[0].cached);
+  BOOST_TEST(plan.runs[0].size > 1000u);  // the demo's particles
+  // 2 s at the demo's time step (about 2e-4 s): some thousands of steps
+  BOOST_TEST(plan.runs[0].steps > 1000.0);
+  BOOST_TEST(plan.runs[0].steps < 1e5);
+  BOOST_TEST(plan.runs[1].solver == "reference tank");
+  BOOST_TEST(plan.runs[1].estimated_s > 0);
+  BOOST_TEST(planned_detail == "planned, not run");  // the copy of a planned run is planned too
+  BOOST_TEST(!fs::exists(d.path / "cache"));         // nothing run, nothing cached
 }
