@@ -122,6 +122,20 @@ bool read_cached(const std::string& file, const std::string& scene, CaseResult& 
     return false;  // a damaged entry is run again and overwritten
   }
 }
+// A run's steps, estimated before it runs: its settling and duration over the initial time-step bound.
+double estimated_steps(const flume::FlumeSpec& spec, const flume::Flume& fl) {
+  return (spec.duration_s + spec.settle_s) / std::max(fl.solver().time_step_bound().dt, 1e-12);
+}
+
+// A case repeated within a sweep gets the result of its first occurrence, under its own label.
+void copy_repeated(std::vector<CaseResult>& out, const std::vector<std::size_t>& copy_of) {
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (copy_of[k] != k) {
+      const Case c = out[k].c;
+      out[k] = out[copy_of[k]];
+      out[k].c = c;
+    }
+}
 }  // namespace
 
 std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Case>& cases, const SweepOptions& options,
@@ -175,19 +189,14 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
       } else {
         const flume::Flume fl(out[k].spec);
         p.size = fl.fluid_count() + fl.wall_count();
-        p.steps = (out[k].spec.duration_s + out[k].spec.settle_s) / std::max(fl.solver().time_step_bound().dt, 1e-12);
+        p.steps = estimated_steps(out[k].spec, fl);
         out[k].run.health.ok = false;
         out[k].run.health.detail = "planned, not run";
       }
       p.particle_steps = static_cast<double>(p.size) * p.steps;
       options.plan->runs.push_back(p);
     }
-    for (std::size_t k = 0; k < cases.size(); ++k)
-      if (copy_of[k] != k) {
-        const Case c = out[k].c;
-        out[k] = out[copy_of[k]];
-        out[k].c = c;
-      }
+    copy_repeated(out, copy_of);
     return out;
   }
   // Longest runs first (cost ~ particles x steps, steps from the initial time-step bound), so the
@@ -199,8 +208,7 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
     if (done[k]) continue;
     order.push_back(k);
     const flume::Flume fl(out[k].spec);
-    const double dt = std::max(fl.solver().time_step_bound().dt, 1e-12);
-    cost[k] = static_cast<double>(fl.fluid_count() + fl.wall_count()) * (out[k].spec.duration_s + out[k].spec.settle_s) / dt;
+    cost[k] = static_cast<double>(fl.fluid_count() + fl.wall_count()) * estimated_steps(out[k].spec, fl);
   }
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   const int cores = std::max(1, jobs > 1 ? jobs : omp_get_max_threads());
@@ -238,12 +246,7 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
   const int workers = std::min<int>(std::max(1, jobs), static_cast<int>(std::max<std::size_t>(1, order.size())));
   for (int j = 0; j < workers; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  for (std::size_t k = 0; k < cases.size(); ++k)
-    if (copy_of[k] != k) {
-      const Case c = out[k].c;
-      out[k] = out[copy_of[k]];
-      out[k].c = c;
-    }
+  copy_repeated(out, copy_of);
   return out;
 }
 
