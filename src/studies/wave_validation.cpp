@@ -87,37 +87,30 @@ CaseReference reference_of_case(const flume::FlumeSpec& spec, bool convergence, 
   grid.layers = 2 * out.run.layers;
   step.steps_per_period = 2 * out.run.reference_period_s / out.run.dt_s;
   std::mutex print;
-  auto solve = [&](reference::ReferenceRun& into, const reference::ReferenceOptions& o, const char* label) {
-    into = run_reference_of_study(spec, o, sweep, std::string(label) + ": " + spec.name);
-    if (sweep.plan) return;
-    std::lock_guard<std::mutex> lock(print);
-    std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", label, into.cells, into.layers, into.steps,
-                 into.wall_time_s, into.ok ? "ok" : ("STOPPED: " + into.failure).c_str());
-  };
   flume::FlumeSpec longer = spec;
   if (spec.absorber.type == flume::AbsorberSpec::Type::Sponge) {
     longer.length_m += spec.absorber.length_m;
     longer.absorber.length_m *= 2;
   }
-  auto solve_longer = [&] {
-    out.longer_beach = run_reference_of_study(longer, base, sweep, "reference tank, beach twice as long: " + spec.name);
+  auto solve = [&](reference::ReferenceRun& into, const flume::FlumeSpec& scene, const reference::ReferenceOptions& o,
+                   const char* label) {
+    into = run_reference_of_study(scene, o, sweep, std::string(label) + ": " + spec.name);
     if (sweep.plan) return;
     std::lock_guard<std::mutex> lock(print);
-    std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", "reference tank, beach twice as long",
-                 out.longer_beach.cells, out.longer_beach.layers, out.longer_beach.steps, out.longer_beach.wall_time_s,
-                 out.longer_beach.ok ? "ok" : ("STOPPED: " + out.longer_beach.failure).c_str());
+    std::fprintf(stderr, "  %-40s %4d x %2d cells %8ld steps %8.1f s  %s\n", label, into.cells, into.layers, into.steps,
+                 into.wall_time_s, into.ok ? "ok" : ("STOPPED: " + into.failure).c_str());
+  };
+  auto step_and_beach = [&] {
+    solve(out.finer_step, spec, step, "reference tank, half the time step");
+    solve(out.longer_beach, longer, base, "reference tank, beach twice as long");
   };
   if (jobs >= 2) {
-    std::thread other([&] {
-      solve(out.finer_step, step, "reference tank, half the time step");
-      solve_longer();
-    });
-    solve(out.finer_grid, grid, "reference tank, grid halved");
+    std::thread other(step_and_beach);
+    solve(out.finer_grid, spec, grid, "reference tank, grid halved");
     other.join();
   } else {
-    solve(out.finer_grid, grid, "reference tank, grid halved");
-    solve(out.finer_step, step, "reference tank, half the time step");
-    solve_longer();
+    solve(out.finer_grid, spec, grid, "reference tank, grid halved");
+    step_and_beach();
   }
   if (out.finer_grid.ok) out.grid_change = largest_change(out.run, out.finer_grid) / out.biesel_m;
   if (out.finer_step.ok) out.step_change = largest_change(out.run, out.finer_step) / out.biesel_m;
