@@ -131,6 +131,8 @@ add_library(sphflume_core STATIC
   src/io/figure.cpp
   src/io/tex.cpp
   src/studies/sweep.cpp
+  src/studies/run_cache.cpp
+  src/studies/slurm_backend.cpp
   src/studies/study.cpp
   src/studies/stability_analysis.cpp
   ${SPHFLUME_IDENTITY_HEADER}
@@ -155,6 +157,7 @@ target_compile_definitions(sphflume_core PUBLIC TOML_EXCEPTIONS=1)
 # object library, so that each study's registration is linked in though nothing calls it by name.
 file(GLOB SPHFLUME_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/studies/*.cpp)
 list(REMOVE_ITEM SPHFLUME_STUDY_SOURCES ${CMAKE_SOURCE_DIR}/src/studies/sweep.cpp ${CMAKE_SOURCE_DIR}/src/studies/study.cpp
+  ${CMAKE_SOURCE_DIR}/src/studies/run_cache.cpp ${CMAKE_SOURCE_DIR}/src/studies/slurm_backend.cpp
   ${CMAKE_SOURCE_DIR}/src/studies/stability_analysis.cpp)
 add_library(sphflume_studies OBJECT ${SPHFLUME_STUDY_SOURCES})
 target_link_libraries(sphflume_studies PUBLIC sphflume_core)
@@ -177,7 +180,8 @@ add_executable(sphflume
 target_link_libraries(sphflume PRIVATE sphflume_studies sphflume_core CLI11::CLI11)
 
 enable_testing()
-# Labels: unit, regression-short (seconds to a minute), regression (minutes), stability.
+# Labels: unit, regression-short (seconds to a minute), regression (minutes), stability, integration
+# (the built programs together: the Slurm backend).
 function(sphflume_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE sphflume_studies sphflume_core Boost::unit_test_framework)
@@ -199,6 +203,8 @@ sphflume_test(test_integrators unit tests/unit/test_integrators.cpp)
 sphflume_test(test_gauges unit tests/unit/test_gauges.cpp)
 sphflume_test(test_scene_errors unit tests/unit/test_scene_errors.cpp)
 sphflume_test(test_run_cache unit tests/unit/test_run_cache.cpp)
+target_compile_definitions(test_run_cache PRIVATE SPHFLUME_EXECUTABLE="$<TARGET_FILE:sphflume>")
+add_dependencies(test_run_cache sphflume)
 sphflume_test(test_preview unit tests/unit/test_preview.cpp)
 sphflume_test(test_claims unit tests/unit/test_claims.cpp)
 sphflume_test(test_stability_analysis unit tests/unit/test_stability_analysis.cpp)
@@ -218,4 +224,10 @@ sphflume_test(test_blowup stability tests/stability/test_blowup.cpp)
 sphflume_test(test_stability_short stability tests/stability/test_stability_short.cpp)
 sphflume_test(test_paddle_work stability tests/stability/test_paddle_work.cpp)
 sphflume_test(test_write_failure stability tests/stability/test_write_failure.cpp)
+# The Slurm backend on a single-host cluster (tools/slurm-local.sh, as root): runs the built
+# sphflume, so it is built first; skipped (exit 77) where Slurm cannot start.
+sphflume_test(test_slurm_backend integration tests/integration/test_slurm_backend.cpp)
+target_compile_definitions(test_slurm_backend PRIVATE SPHFLUME_EXECUTABLE="$<TARGET_FILE:sphflume>")
+add_dependencies(test_slurm_backend sphflume)
+set_tests_properties(test_slurm_backend PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800)
 set_tests_properties(test_scene_errors test_preview test_claims test_restart test_blowup test_write_failure PROPERTIES ENVIRONMENT "SPHFLUME_BIN=$<TARGET_FILE:sphflume>")

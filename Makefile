@@ -10,6 +10,12 @@ SPHFLUME = $(BUILD)/sphflume
 STUDIES  = $(shell $(SPHFLUME) study --list 2>/dev/null | cut -d' ' -f1)
 # FULL=1: every study in its full form (adds the finest resolutions; hours).
 FORM     = $(if $(FULL),--full,)
+# BACKEND=slurm: a study's runs as a Slurm job array (sphflume study --backend slurm; the run
+# cache out/cache/runs on a filesystem the nodes share); SLURM_ARGS adds its options, e.g.
+# SLURM_ARGS="--partition=long --time=12:00:00 --cpus-per-task=4". `make studies BACKEND=slurm`
+# submits every study's runs as one array, then analyses each study.
+BACKEND ?= local
+RUN_ON   = $(if $(filter slurm,$(BACKEND)),--backend slurm $(SLURM_ARGS),)
 
 .PHONY: all deps build demo test test-sanitize fuzz bench previews report studies plan clean help
 
@@ -29,6 +35,8 @@ help:
 	@echo "               (the studies: $(SPHFLUME) study --list)"
 	@echo "make plan      run nothing: every study's runs (FULL=1: full forms), which the run cache holds, and the"
 	@echo "               core-hours of the rest (sphflume study all --plan)"
+	@echo "               BACKEND=slurm (make studies, make study-<name>): the runs as a Slurm job array; SLURM_ARGS"
+	@echo "               adds sbatch options (\"--partition=P --time=HH:MM:SS\"); see README, On a cluster"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -110,7 +118,11 @@ report: build
 # `make studies FULL=1` the full forms. study-accuracy-cost gathers the runs of validation,
 # smoothing-length and particle-count, so it comes last and runs them first when missing.
 studies: build
+ifeq ($(BACKEND),slurm)
+	@$(SPHFLUME) study all --out $(OUT)/studies --cache $(OUT)/cache/runs $(FORM) $(RUN_ON); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
+else
 	@for s in $(filter-out accuracy-cost,$(STUDIES)) accuracy-cost; do $(MAKE) --no-print-directory study-$$s || exit 1; done
+endif
 
 # What `make studies` would run and cost, running nothing (FULL=1: the full forms).
 plan: build
@@ -119,7 +131,7 @@ plan: build
 # A study's exit code 4 means it ran and some metric misses its tolerance: its verdict.json
 # says which; that is a result, not a failure of make.
 study-%: build
-	@$(SPHFLUME) study $* --out $(OUT)/studies/$* --cache $(OUT)/cache/runs $(FORM); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
+	@$(SPHFLUME) study $* --out $(OUT)/studies/$* --cache $(OUT)/cache/runs $(FORM) $(RUN_ON); rc=$$?; [ $$rc -eq 0 ] || [ $$rc -eq 4 ]
 
 ACCURACY_SOURCES = validation smoothing-length particle-count
 study-accuracy-cost: $(foreach s,$(ACCURACY_SOURCES),$(OUT)/studies/$(s)/runs.json)

@@ -7,7 +7,8 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       libeigen3-dev libgsl-dev libboost-test-dev libboost-iostreams-dev
       libboost-filesystem-dev libboost-system-dev libgnuplot-iostream-dev gnuplot-nox
-      libtomlplusplus-dev libcli11-dev nlohmann-json3-dev)
+      libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+      slurmctld slurmd slurm-client munge)  # the Slurm backend's test cluster (tools/slurm-local.sh)
 if [ "${1:-}" = "fuzz" ]; then
   pkgs+=(clang libclang-rt-14-dev)
 fi

@@ -22,12 +22,14 @@
 #include "io/outputs.hpp"
 #include "io/plots.hpp"
 #include "io/scene.hpp"
+#include "studies/run_cache.hpp"
 
 namespace cli {
 
 namespace {
 struct RunArgs {
-  std::string scene, out, resume, beside;
+  std::string scene, out, resume, beside, record;
+  double checkpoint_interval_s = 0;
   std::vector<std::string> sets;
   int threads = 0;
   bool figures = true, frames = true, check = false;
@@ -52,13 +54,16 @@ std::string beside_height(const std::optional<Beside>& b, const std::string& gau
 volatile std::sig_atomic_t stop_requested = 0;
 extern "C" void request_stop(int) { stop_requested = 1; }
 
-// While a run is on, SIGINT and SIGTERM ask it to stop after a checkpoint; a second signal
+// While a run is on, SIGINT, SIGTERM and SIGUSR1 (a batch system's warning before a time limit
+// or preemption, `sbatch --signal=USR1@...`) ask it to stop after a checkpoint; a second signal
 // while it writes is absorbed (the checkpoint is written once, whole).
 struct StopOnSignal {
   using Handler = void (*)(int);
-  Handler old_int, old_term;
-  StopOnSignal() : old_int(std::signal(SIGINT, request_stop)), old_term(std::signal(SIGTERM, request_stop)) {}
-  ~StopOnSignal() { std::signal(SIGINT, old_int); std::signal(SIGTERM, old_term); }
+  Handler old_int, old_term, old_usr1;
+  StopOnSignal()
+      : old_int(std::signal(SIGINT, request_stop)), old_term(std::signal(SIGTERM, request_stop)),
+        old_usr1(std::signal(SIGUSR1, request_stop)) {}
+  ~StopOnSignal() { std::signal(SIGINT, old_int); std::signal(SIGTERM, old_term); std::signal(SIGUSR1, old_usr1); }
 };
 }  // namespace
 
@@ -86,8 +91,12 @@ Action add_run_command(CLI::App& app) {
       "  frames/       frame_NNNNN.vtu and frames.pvd (open in ParaView): position, velocity,\n"
       "                pressure, density, kind (0 fluid, 1 wall), every output.frame_interval_s;\n"
       "                last_good.vtu: the last state that passed the health check (unstable runs)\n"
-      "  checkpoint.bin  every output.checkpoint_interval_s and on SIGINT/SIGTERM; removed when\n"
-      "                the run completes. `sphflume run --resume DIR` continues bit for bit.\n"
+      "  checkpoint.bin  every output.checkpoint_interval_s (or --checkpoint-interval) and on\n"
+      "                SIGINT/SIGTERM/SIGUSR1; removed when the run completes. `sphflume run --resume\n"
+      "                DIR` continues bit for bit.\n"
+      "  FILE of --record  the run-cache entry of the scene (what a study's sweep keeps of a run),\n"
+      "                written when the run ends ok or unstable; a Slurm task of `sphflume study\n"
+      "                --backend slurm` writes it into the shared run cache.\n"
       "  gauges.png/.pdf, snapshot.png/.pdf  figures (unless --no-figures)\n"
       "Every file is written whole under a temporary name and renamed. A bad scene writes\n"
       "nothing. Progress goes to stderr: a bar with ETA on a terminal, plain lines every 10 s\n"
@@ -109,17 +118,25 @@ Action add_run_command(CLI::App& app) {
                   "gauges.png and its wave heights reported beside this run's in summary.json (\"beside\")");
   run->add_flag("!--no-figures", args->figures, "Do not draw gauges.png and snapshot.png");
   run->add_flag("!--no-frames", args->frames, "Do not write VTU frames");
+  run->add_option("--record", args->record,
+                  "Also write the run's run-cache entry to FILE (studies/run_cache.hpp) when it ends ok or unstable; "
+                  "the scene must not read a trajectory file (such runs are not cached)");
+  run->add_option("--checkpoint-interval", args->checkpoint_interval_s,
+                  "Simulated seconds between checkpoints, overriding output.checkpoint_interval_s without changing "
+                  "the scene (checkpoints do not change the run)")
+      ->check(CLI::PositiveNumber);
   run->add_flag("--check", args->check, "Only check the scene and build its particles; print the counts, write nothing");
   return [args]() -> int {
     flume::FlumeSpec spec;
     std::unique_ptr<flume::Flume> fl;
     std::optional<io::Checkpoint> resume;
-    std::string scene_text;
+    std::string scene_text, record_scene;
     io::SceneFiles scene_files;  // the trajectory's bytes: read now, or the checkpoint's copy
     if (!args->resume.empty()) {
-      if (!args->scene.empty() || !args->sets.empty() || !args->out.empty()) {
-        std::cerr << "sphflume: --resume DIR takes the scene, overrides and output directory from the checkpoint; "
-                     "give no scene, --set or --out with it\n";
+      if (!args->scene.empty() || !args->sets.empty() || !args->out.empty() || !args->record.empty() ||
+          args->checkpoint_interval_s > 0) {
+        std::cerr << "sphflume: --resume DIR takes the scene, overrides, output directory, --record and "
+                     "--checkpoint-interval from the checkpoint; give none of them with it\n";
         return exit_bad_input;
       }
       try {
@@ -130,6 +147,9 @@ Action add_run_command(CLI::App& app) {
         args->figures = in.figures;
         args->frames = in.frames;
         args->beside = in.beside;
+        args->record = in.record_file;
+        record_scene = in.record_scene;
+        args->checkpoint_interval_s = in.checkpoint_interval_s;
         scene_text = in.scene_text;
         scene_files = std::move(in.files);
         args->out = args->resume;
@@ -150,8 +170,17 @@ Action add_run_command(CLI::App& app) {
       }
     fl = load_flume(args->scene, args->sets, scene_text, &scene_files, [&](flume::FlumeSpec& s) {
       if (!args->frames) s.output.frame_interval_s = 0;
+      if (args->checkpoint_interval_s > 0) s.output.checkpoint_interval_s = args->checkpoint_interval_s;
     });
     if (!fl) return exit_bad_input;
+    if (!args->record.empty() && record_scene.empty()) {
+      record_scene = io::canonical_scene(args->scene, args->sets);
+      if (record_scene.empty()) {
+        std::cerr << "sphflume run: --record: " << args->scene
+                  << " reads a trajectory file ([wavemaker] trajectory_csv); such runs have no run-cache entry\n";
+        return exit_bad_input;
+      }
+    }
     spec = fl->spec();
     std::optional<Beside> beside;
     if (!args->beside.empty()) {
@@ -174,7 +203,8 @@ Action add_run_command(CLI::App& app) {
     std::filesystem::create_directories(args->out);
     io::RunWriter writer(args->out, *fl, isatty(STDERR_FILENO));
     writer.set_checkpoint_header(io::header_of(
-        {args->scene, scene_text, args->sets, scene_files, args->figures, args->frames, args->beside}));
+        {args->scene, scene_text, args->sets, scene_files, args->figures, args->frames, args->beside, args->record,
+         record_scene, args->checkpoint_interval_s}));
     flume::RunCursor cursor;
     if (resume) {
       try {
@@ -235,6 +265,14 @@ Action add_run_command(CLI::App& app) {
       io::write_text_atomically(args->out + "/summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     } catch (const io::WriteError& e) {
       summary_failure = e.what();
+    }
+    // The run-cache entry: a finished run, stable or not (an unstable run is a result).
+    if (!args->record.empty() && !result.interrupted && writer.write_failure().empty() && summary_failure.empty()) {
+      try {
+        studies::write_cache_entry(args->record, studies::case_result_of(writer, *fl, result), record_scene);
+      } catch (const std::exception& e) {
+        summary_failure = "--record " + args->record + ": " + e.what();
+      }
     }
     if (!writer.write_failure().empty() || !summary_failure.empty()) {
       std::cerr << "\nsphflume: " << (writer.write_failure().empty() ? summary_failure : writer.write_failure())

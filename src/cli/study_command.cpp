@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "io/outputs.hpp"
+#include "studies/slurm_backend.hpp"
 #include "studies/study.hpp"
 
 namespace cli {
@@ -17,6 +18,8 @@ struct StudyArgs {
   std::string sections;
   bool quick = false, full = false, list = false, no_cache = false, plan = false;
   int jobs = 2;
+  std::string backend = "local";
+  studies::SlurmOptions slurm;
 };
 // The plan of one study, printed: its runs, cached or not, and what the uncached ones cost
 // (SPH: particle-steps over the measured rate of their preset; the tank: from its grid).
@@ -26,7 +29,8 @@ double print_plan(const std::string& name, studies::Form form, const studies::Sw
   double to_run = 0, cached_s = 0;
   int cached = 0;
   std::printf("%s (%s form): %zu runs\n", name.c_str(), studies::form_name(form), plan.runs.size());
-  std::printf("  %-58s %-16s %10s %10s %8s %9s\n", "run", "solver", "size", "steps", "cached", "core-h");
+  std::printf("  %-58s %-16s %10s %10s %8s %9s  %s\n", "run", "solver", "size", "steps", "cached", "core-h",
+              "on a cluster");
   for (const auto& r : plan.runs) {
     double seconds = r.wall_time_s;
     if (!r.cached) {
@@ -42,8 +46,9 @@ double print_plan(const std::string& name, studies::Form form, const studies::Sw
       ++cached;
       cached_s += seconds;
     }
-    std::printf("  %-58s %-16s %10zu %10.3g %8s %9.3f\n", r.label.substr(0, 58).c_str(), r.solver.substr(0, 16).c_str(), r.size,
-                r.steps, r.cached ? "yes" : "no", seconds / 3600);
+    std::printf("  %-58s %-16s %10zu %10.3g %8s %9.3f  %s\n", r.label.substr(0, 58).c_str(), r.solver.substr(0, 16).c_str(),
+                r.size, r.steps, r.cached ? "yes" : "no", seconds / 3600,
+                r.cached ? "-" : r.in_driver() ? "driver" : "array task");
   }
   std::printf("  to run: %.2f core-hours (%zu runs); in the run cache: %d runs (%.2f core-hours when they ran)\n",
               to_run / 3600, plan.runs.size() - cached, cached, cached_s / 3600);
@@ -57,7 +62,8 @@ Action add_study_command(CLI::App& app) {
   auto a = std::make_shared<StudyArgs>();
   CLI::App* s = app.add_subcommand("study", "Run a study of the thesis (a sweep of scenes, its analysis, figures, "
                                             "verdict.json and section.tex in --out); exit 0 all metrics pass, 4 some miss");
-  s->add_option("name", a->name, "Study name (see --list)");
+  s->add_option("name", a->name, "Study name (see --list); all: every study (with --plan, or --backend slurm: one "
+                                 "job array for all their runs, each study's output under --out, default out/studies)");
   s->add_option("--out", a->out, "Output directory (default out/studies/NAME)");
   auto* q = s->add_flag("--quick", a->quick, "The CI-sized form (shorter flume or fewer runs, coarser)");
   s->add_flag("--full", a->full, "The full form: adds the finest resolutions (hours)")->excludes(q);
@@ -73,6 +79,34 @@ Action add_study_command(CLI::App& app) {
               "Run nothing: list the runs the study (or `all`) would start, which the run cache already holds, "
               "and the core-hours of the rest (SPH: particle-steps over the rate measured in the run cache for "
               "their preset; the reference tank: from its grid)");
+  s->add_option("--backend", a->backend,
+                 "Where the runs run: local (default; in this process, --jobs at a time) or slurm (the runs the run "
+                 "cache lacks as one Slurm job array, one task a run writing into the run cache, which must be on a "
+                 "filesystem the nodes share; this process waits, then analyses as locally)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  s->add_option("--partition", a->slurm.partition, "Slurm: the partition (sbatch --partition)");
+  s->add_option("--account", a->slurm.account, "Slurm: the account (sbatch --account)");
+  s->add_option("--time", a->slurm.time_limit, "Slurm: each task's time limit, HH:MM:SS or D-HH:MM:SS (sbatch --time); "
+                                               "a task stopped by it resumes from its checkpoint when requeued");
+  s->add_option("--cpus-per-task", a->slurm.cpus_per_task, "Slurm: CPUs (threads) of each run (default 1)")
+      ->check(CLI::Range(1, 1024));
+  s->add_option("--sbatch-arg", a->slurm.sbatch_args, "Slurm: another sbatch option, as one argument "
+                                                      "(--sbatch-arg=--qos=long; repeatable)")
+      ->allow_extra_args(false);
+  s->add_option("--poll", a->slurm.poll_s, "Slurm: seconds between squeue polls (default 10)")->check(CLI::Range(0.1, 3600.0));
+  s->add_option("--max-resubmits", a->slurm.max_resubmits, "Slurm: a failed task is submitted again at most this "
+                                                           "many times (default 2), then reported with its log")
+      ->check(CLI::Range(0, 100));
+  s->add_option("--checkpoint-interval", a->slurm.checkpoint_interval_s,
+                "Slurm: simulated seconds between a task's checkpoints (default: a twentieth of its run)")
+      ->check(CLI::PositiveNumber);
+  s->footer(
+      "Exit codes: 0 every metric passes, 4 some miss, 1 an error (with --backend slurm: a task failed\n"
+      "beyond its resubmissions; its log is named), 2 bad arguments.\n"
+      "--backend slurm: a second invocation while the array runs attaches to it; a driver stopped and\n"
+      "started again picks up where it was. Tasks checkpoint, get USR1 before their time limit\n"
+      "(sbatch --signal), requeue themselves and resume bit for bit. The reference tank's runs and runs\n"
+      "whose frames a study draws run in the driver (--plan says which). See README, \"On a cluster\".");
   return [a]() -> int {
     const auto& reg = studies::registry();
     if (!a->sections.empty()) {
@@ -110,6 +144,21 @@ Action add_study_command(CLI::App& app) {
       if (names.size() > 1) std::printf("all: %.2f core-hours to run\n", total / 3600);
       return exit_ok;
     }
+    const studies::SweepOptions sweep{a->jobs, a->no_cache ? "" : a->cache};
+    if (a->backend == "slurm" && a->name == "all") {
+      // Every study, accuracy-cost last (it reads the others' runs.json), under --out (default out/studies).
+      std::vector<studies::StudyToRun> all;
+      const std::string root = a->out.empty() ? "out/studies" : a->out;
+      for (const auto& [name, study] : reg)
+        if (name != "accuracy-cost") all.push_back({name, root + "/" + name});
+      if (reg.count("accuracy-cost")) all.push_back({"accuracy-cost", root + "/accuracy-cost"});
+      try {
+        return studies::run_studies_on_slurm(all, form, sweep, a->slurm);
+      } catch (const std::runtime_error& e) {
+        std::cerr << "sphflume study --backend slurm: " << e.what() << "\n";
+        return exit_error;
+      }
+    }
     const auto it = reg.find(a->name);
     if (it == reg.end()) {
       std::cerr << "sphflume study: no study named '" << a->name << "' (sphflume study --list)\n";
@@ -117,7 +166,14 @@ Action add_study_command(CLI::App& app) {
     }
     const std::string out = a->out.empty() ? "out/studies/" + a->name : a->out;
     std::filesystem::create_directories(out);
-    const studies::SweepOptions sweep{a->jobs, a->no_cache ? "" : a->cache};
+    if (a->backend == "slurm") {
+      try {
+        return studies::run_studies_on_slurm({{a->name, out}}, form, sweep, a->slurm);
+      } catch (const std::runtime_error& e) {
+        std::cerr << "sphflume study --backend slurm: " << e.what() << "\n";
+        return exit_error;
+      }
+    }
     return studies::run_study(a->name, out, form, sweep);
   };
 }

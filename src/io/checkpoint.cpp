@@ -16,7 +16,7 @@ namespace io {
 namespace {
 constexpr char magic[] = "SPHFLUME-CHECKPOINT-1\n";
 constexpr std::uint64_t cursor_magic = 0x5350484643555231ull;  // "SPHFCUR1"
-constexpr int format = 3;  // 2: the header and the state under a CRC-32; 3: the scene's other files in the header
+constexpr int format = 4;  // 2: the header and the state under a CRC-32; 3: the scene's other files in the header; 4: the fluid front series, the run-cache record to write
 
 // CRC-32 (Boost.CRC) of the header's text and the state: a damaged checkpoint is refused, not resumed.
 std::uint32_t checksum(const std::string& header, const std::string& payload) {
@@ -51,7 +51,9 @@ std::string exact(const nlohmann::json& j) {
 nlohmann::json header_of(const RunInputs& r) {
   nlohmann::json h{{"scene_file", exact(r.scene_file)}, {"scene_text", exact(r.scene_text)},
                    {"overrides", nlohmann::json::array()}, {"scene_files", nlohmann::json::array()},
-                   {"figures", r.figures}, {"frames", r.frames}, {"beside", exact(r.beside)}};
+                   {"figures", r.figures}, {"frames", r.frames}, {"beside", exact(r.beside)},
+                   {"record_file", exact(r.record_file)}, {"record_scene", exact(r.record_scene)},
+                   {"checkpoint_interval_s", r.checkpoint_interval_s}};
   for (const auto& o : r.overrides) h["overrides"].push_back(exact(o));
   for (const auto& [path, bytes] : r.files) h["scene_files"].push_back({{"path", exact(path)}, {"bytes", exact(bytes)}});
   return h;
@@ -67,6 +69,9 @@ RunInputs inputs_of(const nlohmann::json& h) {
     r.figures = h.at("figures").get<bool>();
     r.frames = h.at("frames").get<bool>();
     r.beside = exact(h.at("beside"));
+    r.record_file = exact(h.at("record_file"));
+    r.record_scene = exact(h.at("record_scene"));
+    r.checkpoint_interval_s = h.at("checkpoint_interval_s").get<double>();
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("the checkpoint's record of the run's inputs is incomplete (") + e.what() + ")");

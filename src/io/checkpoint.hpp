@@ -24,6 +24,9 @@ struct RunInputs {
   SceneFiles files;  // the files the scene read besides itself (a paddle trajectory)
   bool figures = true, frames = true;
   std::string beside;
+  // `--record FILE`: the run-cache entry written at the end, of this canonical scene.
+  std::string record_file, record_scene;
+  double checkpoint_interval_s = 0;  // `--checkpoint-interval`; 0: the scene's output.checkpoint_interval_s
 };
 nlohmann::json header_of(const RunInputs& inputs);
 RunInputs inputs_of(const nlohmann::json& header);  // throws std::runtime_error if a field is missing

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -38,6 +39,8 @@ void RunWriter::on_gauges(const flume::Flume& f) {
   const auto eta = f.gauge_elevations();
   for (std::size_t k = 0; k < eta.size(); ++k) gauge_eta[k].push_back(eta[k]);
   gauge_t.push_back(t);
+  const auto& fluid = f.solver().fluid();
+  fluid_front_x.push_back(fluid.size() ? *std::max_element(fluid.x.begin(), fluid.x.end()) : 0.0);
   if (!probe_names_.empty()) {
     probe_rows_.push_back(t);
     for (double v : f.probe_readings()) probe_rows_.push_back(v);
@@ -113,7 +116,7 @@ void RunWriter::write_tables() {
   keeping_going([&] {
     AtomicTextFile e(dir_ + "/energy.csv");
     e.out() << "t,kinetic,potential,total,elastic,max_speed,wall_work,wall_exchange\n";
-    constexpr std::size_t columns = 8;
+    constexpr std::size_t columns = energy_columns;
     for (std::size_t r = 0; r + columns <= energy_rows_.size(); r += columns) {
       for (std::size_t c = 0; c < columns; ++c) e.out() << (c ? "," : "") << energy_rows_[r + c];
       e.out() << "\n";
@@ -159,6 +162,7 @@ void RunWriter::save(std::ostream& out) const {
   using sph::binary::put;
   put(out, gauge_t);
   for (const auto& eta : gauge_eta) put(out, eta);
+  put(out, fluid_front_x);
   put(out, energy_rows_);
   put(out, probe_rows_);
   put(out, frame_times_);
@@ -172,6 +176,8 @@ void RunWriter::load(std::istream& in) {
     get(in, eta, max_rows);
     if (eta.size() != gauge_t.size()) throw std::runtime_error("checkpoint is corrupt (gauge series of unequal length)");
   }
+  get(in, fluid_front_x, max_rows);
+  if (fluid_front_x.size() != gauge_t.size()) throw std::runtime_error("checkpoint is corrupt (front series of unequal length)");
   get(in, energy_rows_, max_rows);
   get(in, probe_rows_, max_rows);
   get(in, frame_times_, max_rows);

@@ -45,9 +45,14 @@ class RunWriter : public flume::RunObserver {
   void save(std::ostream& out) const;  // the series, for a checkpoint
   void load(std::istream& in);
 
-  // Kept in memory for the figures.
+  // Kept in memory for the figures (and the run-cache entry of `sphflume run --record`).
   std::vector<double> gauge_t;
   std::vector<std::vector<double>> gauge_eta;  // per gauge
+  std::vector<double> fluid_front_x;           // the fluid's largest x at the gauge times [m]
+  // energy.csv's and probes.csv's rows, flat: energy_columns a row; t and u, v, p of each probe.
+  static constexpr std::size_t energy_columns = 8;
+  const std::vector<double>& energy_rows() const { return energy_rows_; }
+  const std::vector<double>& probe_rows() const { return probe_rows_; }
 
  private:
   void write_tables();

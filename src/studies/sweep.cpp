@@ -18,6 +18,7 @@
 #include "io/checkpoint.hpp"
 #include "io/outputs.hpp"
 #include "io/scene.hpp"
+#include "studies/run_cache.hpp"
 
 namespace studies {
 
@@ -61,67 +62,6 @@ struct Recorder : flume::RunObserver {
 }  // namespace
 
 namespace {
-// FNV-1a, 64 bit: a cache key, not a cryptographic hash.
-std::uint64_t fnv1a(const std::string& data, std::uint64_t h = 1469598103934665603ull) {
-  for (unsigned char ch : data) { h ^= ch; h *= 1099511628211ull; }
-  return h;
-}
-
-
-nlohmann::json to_json(const CaseResult& r, const std::string& scene) {
-  const auto& h = r.run.health;
-  const auto& ts = r.run.time_step;
-  return {{"format", 3}, {"scene", scene}, {"particles", r.particles}, {"particle_steps", r.particle_steps},
-          {"health", {{"ok", h.ok}, {"quantity", h.quantity}, {"detail", h.detail}, {"step", h.step},
-                      {"time_s", h.time_s}, {"particle", h.particle}, {"value", h.value}}},
-          {"wall_time_s", r.run.wall_time_s}, {"steps", r.run.steps}, {"settle_steps", r.run.settle_steps},
-          {"max_wall_penetrations", r.run.max_wall_penetrations}, {"max_speed_mps", r.run.max_speed_mps},
-          {"final_max_speed_mps", r.run.final_max_speed_mps},
-          {"time_step", {{"min_dt_s", ts.min_dt_s}, {"max_dt_s", ts.max_dt_s}, {"mean_dt_s", ts.mean_dt_s},
-                         {"limited_by_courant", ts.limited_by_courant}, {"limited_by_viscous", ts.limited_by_viscous},
-                         {"limited_by_force", ts.limited_by_force}, {"limited_by_output", ts.limited_by_output}}},
-          {"t", r.t}, {"eta", r.eta}, {"probe", r.probe}, {"x_max", r.x_max}, {"energy_t", r.energy_t},
-          {"energy", r.energy}, {"wall_work", r.wall_work},
-          {"wall_exchange", r.wall_exchange}, {"max_density_deviation", r.max_density_deviation},
-          {"particles_outside_tank", r.particles_outside_tank}};
-}
-
-// Reads a cached run into r; false when there is none, or it is unreadable or of another scene.
-bool read_cached(const std::string& file, const std::string& scene, CaseResult& r) {
-  std::ifstream in(file);
-  if (!in) return false;
-  try {
-    const auto j = nlohmann::json::parse(in);
-    if (j.at("format") != 3 || j.at("scene") != scene) return false;
-    auto& h = r.run.health;
-    const auto& jh = j.at("health");
-    h.ok = jh.at("ok"); h.quantity = jh.at("quantity"); h.detail = jh.at("detail"); h.step = jh.at("step");
-    h.time_s = jh.at("time_s"); h.particle = jh.at("particle"); h.value = jh.at("value");
-    r.run.wall_time_s = j.at("wall_time_s"); r.run.steps = j.at("steps"); r.run.settle_steps = j.at("settle_steps");
-    r.run.max_wall_penetrations = j.at("max_wall_penetrations"); r.run.max_speed_mps = j.at("max_speed_mps");
-    r.run.final_max_speed_mps = j.at("final_max_speed_mps");
-    auto& ts = r.run.time_step;
-    const auto& jt = j.at("time_step");
-    ts.min_dt_s = jt.at("min_dt_s"); ts.max_dt_s = jt.at("max_dt_s"); ts.mean_dt_s = jt.at("mean_dt_s");
-    ts.limited_by_courant = jt.at("limited_by_courant"); ts.limited_by_viscous = jt.at("limited_by_viscous");
-    ts.limited_by_force = jt.at("limited_by_force"); ts.limited_by_output = jt.at("limited_by_output");
-    r.particles = j.at("particles");
-    r.particle_steps = j.at("particle_steps");
-    r.t = j.at("t").get<std::vector<double>>();
-    r.eta = j.at("eta").get<std::vector<std::vector<double>>>();
-    r.probe = j.at("probe").get<std::vector<std::vector<double>>>();
-    r.x_max = j.at("x_max").get<std::vector<double>>();
-    r.energy_t = j.at("energy_t").get<std::vector<double>>();
-    r.energy = j.at("energy").get<std::vector<double>>();
-    r.wall_work = j.at("wall_work").get<std::vector<double>>();
-    r.wall_exchange = j.at("wall_exchange").get<std::vector<double>>();
-    r.max_density_deviation = j.at("max_density_deviation");
-    r.particles_outside_tank = j.at("particles_outside_tank");
-    return true;
-  } catch (const std::exception&) {
-    return false;  // a damaged entry is run again and overwritten
-  }
-}
 // A run's steps, estimated before it runs: its settling and duration over the initial time-step bound.
 double estimated_steps(const flume::FlumeSpec& spec, const flume::Flume& fl) {
   return (spec.duration_s + spec.settle_s) / std::max(fl.solver().time_step_bound().dt, 1e-12);
@@ -165,10 +105,8 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
     const auto [it, fresh] = first_with.emplace(scene[k], k);
     if (!fresh) { copy_of[k] = it->second; done[k] = true; continue; }
     if (!caching) continue;
-    std::ostringstream name;
-    name << options.run_cache << '/' << std::hex << fnv1a(std::string(io::solver_identity()) + '\n' + scene[k]) << ".json";
-    cache_file[k] = name.str();
-    if (read_cached(cache_file[k], scene[k], out[k])) {
+    cache_file[k] = cache_file_of(options.run_cache, scene[k]);
+    if (read_cache_entry(cache_file[k], scene[k], out[k])) {
       done[k] = true;
       std::fprintf(stderr, "  %-40s %7zu particles %8ld steps %8.1f s  %s (cached: %s)\n", out[k].c.label.c_str(),
                    out[k].particles, out[k].run.steps, out[k].run.wall_time_s,
@@ -182,6 +120,7 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
       p.label = out[k].c.label;
       p.solver = "SPH, " + (out[k].spec.preset.empty() ? std::string("custom") : out[k].spec.preset);
       p.cached = done[k];
+      p.duration_s = out[k].spec.duration_s;
       if (done[k]) {
         p.size = out[k].particles;
         p.steps = static_cast<double>(out[k].run.steps + out[k].run.settle_steps);
@@ -190,6 +129,9 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
         const flume::Flume fl(out[k].spec);
         p.size = fl.fluid_count() + fl.wall_count();
         p.steps = estimated_steps(out[k].spec, fl);
+        p.scene = scene[k];
+        p.cache_file = cache_file[k];
+        if (p.cache_file.empty()) p.scene.clear();  // no run cache: nothing a task could hand back
         out[k].run.health.ok = false;
         out[k].run.health.detail = "planned, not run";
       }
@@ -231,7 +173,7 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
       if (!cache_file[k].empty()) {
         try {
           std::filesystem::create_directories(options.run_cache);
-          io::write_text_atomically(cache_file[k], to_json(r, scene[k]).dump() + "\n");
+          write_cache_entry(cache_file[k], r, scene[k]);
         } catch (const std::exception& e) {
           std::lock_guard<std::mutex> lock(print);
           std::fprintf(stderr, "  warning: run not cached (%s)\n", e.what());

@@ -51,6 +51,12 @@ struct PlannedRun {
   double wall_time_s = 0;   // cached: as measured; else 0
   double particle_steps = 0;
   double estimated_s = 0;   // the reference tank's one-core estimate from its grid (SPH: 0, the rate decides)
+  // Where it would run on a batch system (studies/slurm_backend.hpp): an SPH run the run cache
+  // can key (scene: its canonical scene, cache_file: its entry) runs as a task; the others (the
+  // reference tank, runs whose frames a study draws, scenes reading a trajectory) in the driver.
+  std::string scene, cache_file;
+  double duration_s = 0;    // simulated time after settling (checkpoints come in it)
+  bool in_driver() const { return scene.empty(); }
 };
 struct SweepPlan {
   std::vector<PlannedRun> runs;

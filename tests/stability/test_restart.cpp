@@ -107,7 +107,7 @@ Outcome stopped_and_resumed(const fs::path& dir, const std::vector<std::string>&
     flume::Flume f(spec);
     volatile std::sig_atomic_t stop = 0;
     StopAfter w(dir.string(), f, stop_after, &stop);
-    w.set_checkpoint_header(io::header_of({scene_path, text, sets, {}, false, true, ""}));
+    w.set_checkpoint_header(io::header_of({scene_path, text, sets, {}, false, true, "", "", "", 0}));
     const auto r = flume::run(f, flume::schedule_of(spec), w, {}, &stop);
     BOOST_REQUIRE(r.interrupted);
     BOOST_REQUIRE(fs::exists(dir / "checkpoint.bin"));
@@ -171,7 +171,7 @@ BOOST_AUTO_TEST_CASE(damaged_or_foreign_checkpoints_are_refused) {
     flume::Flume f(spec);
     volatile std::sig_atomic_t stop = 0;
     StopAfter w(tmp.string(), f, 2, &stop);
-    w.set_checkpoint_header(io::header_of({scene_path, text, {}, {}, false, false, ""}));
+    w.set_checkpoint_header(io::header_of({scene_path, text, {}, {}, false, false, "", "", "", 0}));
     flume::run(f, flume::schedule_of(spec), w, {}, &stop);
   }
   // Cut short, one byte flipped in the state or in the header: each refused by its checksum

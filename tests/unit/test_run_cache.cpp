@@ -1,14 +1,24 @@
 // The studies' run sweep: the run cache gives back bit for bit what the run gave, serves only
 // the same scene of the same build, survives a damaged entry, and a case repeated within a
-// sweep runs once. The canonical scene does not depend on how the scene was written.
+// sweep runs once. The canonical scene does not depend on how the scene was written, and is
+// its own canonical form. `sphflume run --record` (a Slurm task's run) writes the entry the
+// sweep writes, bit for bit but for the wall time, also when stopped and resumed.
 #define BOOST_TEST_MODULE run_cache
 #include <boost/test/unit_test.hpp>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
 #include "io/scene.hpp"
+#include "studies/run_cache.hpp"
 #include "studies/study.hpp"
 
 namespace fs = std::filesystem;
@@ -32,6 +42,10 @@ stroke_m = 0.02
 [[gauge]]
 name = "g"
 x = 0.7
+[[probe]]
+name = "p"
+x_m = 0.7
+y_m = 0.1
 [output]
 frame_interval_s = 0
 )";
@@ -101,4 +115,65 @@ BOOST_AUTO_TEST_CASE(no_cache_directory_means_no_cache) {
   const auto r = studies::run_sweep(d.base(), {{"five", {}}}, studies::SweepOptions{1, ""});
   BOOST_TEST(r.at(0).run.health.ok);
   BOOST_TEST(!fs::exists(d.cache()));
+}
+
+namespace {
+nlohmann::json entry_without_wall_time(const std::string& file) {
+  std::ifstream in(file);
+  auto j = nlohmann::json::parse(in);
+  j.erase("wall_time_s");
+  return j;
+}
+int sh(const std::string& command) {
+  const int w = std::system(command.c_str());
+  return WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(canonical_scene_is_its_own_canonical_form) {
+  Dir d;
+  const std::string once = io::canonical_scene(d.base(), {"wavemaker.stroke_m=0.0213", "output.frame_interval_s=0"});
+  std::ofstream(d.path / "canonical.toml") << once;
+  BOOST_TEST(io::canonical_scene((d.path / "canonical.toml").string()) == once);
+}
+
+BOOST_AUTO_TEST_CASE(run_record_is_the_sweeps_entry_also_when_resumed) {
+  Dir d;
+  const studies::SweepOptions opt{1, d.cache()};
+  const auto swept = studies::run_sweep(d.base(), {{"five", {}}}, opt);
+  BOOST_REQUIRE(swept.at(0).run.health.ok);
+  BOOST_REQUIRE(swept.at(0).probe.size() == 3u);  // u, v, p of the probe
+  const std::string scene = io::canonical_scene(d.base(), {"output.frame_interval_s=0"});
+  const std::string entry = studies::cache_file_of(d.cache(), scene);
+  BOOST_REQUIRE(fs::exists(entry));
+  const auto expected = entry_without_wall_time(entry);
+
+  const std::string exe = SPHFLUME_EXECUTABLE;
+  const std::string whole = (d.path / "whole.json").string();
+  BOOST_REQUIRE_EQUAL(sh(exe + " run " + d.base() + " --set output.frame_interval_s=0 --out " + (d.path / "whole").string() +
+                         " --no-figures --record " + whole + " >/dev/null 2>&1"), 0);
+  BOOST_TEST(entry_without_wall_time(whole) == expected);
+
+  // Stopped at its first checkpoint (SIGTERM), then resumed: the same entry.
+  const fs::path dir = d.path / "stopped";
+  const std::string resumed = (d.path / "resumed.json").string();
+  const pid_t pid = fork();
+  BOOST_REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string command = exe + " run " + d.base() + " --set output.frame_interval_s=0 --out " + dir.string() +
+                                " --no-figures --checkpoint-interval 0.05 --record " + resumed + " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(dir / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGUSR1);  // a batch system's warning: checkpoint and stop
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BOOST_REQUIRE(WIFEXITED(status));
+  BOOST_REQUIRE_EQUAL(WEXITSTATUS(status), 5);
+  BOOST_TEST(!fs::exists(resumed));  // not before the run has ended
+  BOOST_REQUIRE_EQUAL(sh(exe + " run --resume " + dir.string() + " >/dev/null 2>&1"), 0);
+  BOOST_TEST(entry_without_wall_time(resumed) == expected);
 }
