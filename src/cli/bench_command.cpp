@@ -22,26 +22,29 @@ namespace cli {
 namespace {
 struct BenchArgs {
   std::string scene = "scenes/demo_thesis.toml";
+  std::vector<std::string> sets;  // --set overrides of the measured scene
   std::string json_out = "out/bench/bench.json";
   std::vector<int> rows{10, 32};
   std::vector<int> threads{1, 2};
   int repeats = 3;
+  bool schemes = true;
   double seconds = 1.5;  // wall time per repetition, roughly
 };
 
 struct Measure { double steps_per_s, particle_steps_per_s, pairs_per_s, bytes_per_particle; std::size_t particles; };
 
-// A variant of the measured scene: a change to its spec, or a preset (scenes/demo.toml, the
-// same flume as the default scene, with scene.preset set: the preset exactly as a scene gets it).
+// A variant of the measured scene: a scene with overrides (empty scene: --scene with its --set),
+// and a change to its spec.
 struct Variant {
   std::function<void(flume::FlumeSpec&)> change;
-  std::string preset;
+  std::string scene;
+  std::vector<std::string> sets;
 };
 
 Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}, int repeats = 0) {
-  std::vector<std::string> sets{"resolution.particles_per_depth=" + std::to_string(rows)};
-  if (!variant.preset.empty()) sets.push_back("scene.preset=\"" + variant.preset + "\"");
-  flume::FlumeSpec spec = io::load_scene(variant.preset.empty() ? a.scene : "scenes/demo.toml", sets);
+  std::vector<std::string> sets = variant.scene.empty() ? a.sets : variant.sets;
+  sets.push_back("resolution.particles_per_depth=" + std::to_string(rows));
+  flume::FlumeSpec spec = io::load_scene(variant.scene.empty() ? a.scene : variant.scene, sets);
   if (variant.change) variant.change(spec);
   omp_set_num_threads(threads);
   Measure best{0, 0, 0, 0, 0};
@@ -66,12 +69,29 @@ Measure measure(const BenchArgs& a, int rows, int threads, const Variant& varian
   }
   return best;
 }
+// The settings closest to DualSPHysics 5.4's on the demo flume (its Wendland kernel at
+// h = 1.2 sqrt(2) dp = 1.697 dx, artificial viscosity 0.01, Fourtakas diffusion, symplectic,
+// coefsound 20: c0 = 20 sqrt(g d)); sphflume's walls are dummy particles (Adami 2012) where
+// DualSPHysics's are dynamic boundary particles. `sphflume bench --scene scenes/demo.toml`
+// with these as --set measures the same.
+const std::vector<std::string> matched_sets{
+    "resolution.smoothing_ratio=1.697",
+    "physics.effects=[\"artificial_viscosity\", \"density_diffusion\", \"gravity\", \"dummy_particle_walls\"]",
+    "physics.artificial_viscosity.alpha=0.01", "physics.integrator=\"symplectic\"", "physics.mach_factor=20"};
+
+nlohmann::json measure_json(int rows, int threads, const Measure& m) {
+  return {{"rows", rows}, {"particles", m.particles}, {"threads", threads},
+          {"particle_steps_per_s", m.particle_steps_per_s}, {"pairs_per_s", m.pairs_per_s},
+          {"bytes_per_particle", m.bytes_per_particle}, {"steps_per_s", m.steps_per_s}};
+}
 }  // namespace
 
 Action add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* b = app.add_subcommand("bench", "Throughput (particle-steps/s, pairs/s, bytes/particle) and the cost of each effect");
   b->add_option("--scene", a->scene, "Scene to measure (default scenes/demo_thesis.toml, the thesis scheme)");
+  b->add_option("--set", a->sets, "Override a value of --scene: section.key=value (repeatable)");
+  b->add_flag("!--no-schemes", a->schemes, "Leave out the schemes side by side (thesis, modern, fourtakas, matched)");
   b->add_option("--rows", a->rows, "Particles per depth to measure (default 10 32: about 5,000 and 50,000 water particles)");
   b->add_option("--threads", a->threads, "Thread counts (default 1 2)");
   b->add_option("--repeats", a->repeats, "Repetitions per figure; the best is kept")->check(CLI::Range(1, 100));
@@ -80,6 +100,7 @@ Action add_bench_command(CLI::App& app) {
   return [a]() -> int {
     nlohmann::json out;
     out["scene"] = a->scene;
+    out["sets"] = a->sets;
     out["throughput"] = nlohmann::json::array();
     std::printf("sphflume bench: %s (thesis scheme), best of %d x %.1f s\n\n", a->scene.c_str(), a->repeats, a->seconds);
     std::printf("%10s %8s %16s %16s %14s %10s\n", "particles", "threads", "particle-steps/s", "pairs/s", "bytes/particle", "steps/s");
@@ -88,31 +109,63 @@ Action add_bench_command(CLI::App& app) {
         const Measure m = measure(*a, rows, th);
         std::printf("%10zu %8d %16.3e %16.3e %14.0f %10.1f\n", m.particles, th, m.particle_steps_per_s, m.pairs_per_s,
                     m.bytes_per_particle, m.steps_per_s);
-        out["throughput"].push_back({{"rows", rows}, {"particles", m.particles}, {"threads", th},
-                                     {"particle_steps_per_s", m.particle_steps_per_s}, {"pairs_per_s", m.pairs_per_s},
-                                     {"bytes_per_particle", m.bytes_per_particle}, {"steps_per_s", m.steps_per_s}});
+        out["throughput"].push_back(measure_json(rows, th, m));
       }
+    // The schemes side by side on the demo flume (the thesis's on scenes/demo_thesis.toml, the
+    // same flume), at every size and thread count, repetitions interleaved across them.
+    if (a->schemes) {
+      struct Scheme { const char* name; std::string scene; std::vector<std::string> sets; };
+      const std::vector<Scheme> schemes{{"thesis", "scenes/demo_thesis.toml", {}},
+                                        {"modern", "scenes/demo.toml", {}},
+                                        {"fourtakas", "scenes/demo.toml", {"scene.preset=\"fourtakas\""}},
+                                        {"matched", "scenes/demo.toml", matched_sets}};
+      std::printf("\nThe schemes on the demo flume (matched: the settings closest to DualSPHysics's, --scene "
+                  "scenes/demo.toml");
+      for (const auto& m : matched_sets) std::printf(" --set '%s'", m.c_str());
+      std::printf(")\n%-10s %10s %8s %16s %16s %14s %10s\n", "scheme", "particles", "threads", "particle-steps/s", "pairs/s",
+                  "bytes/particle", "steps/s");
+      out["schemes"] = nlohmann::json::array();
+      for (int rows : a->rows)
+        for (int th : a->threads) {
+          std::vector<Measure> best(schemes.size(), Measure{0, 0, 0, 0, 0});
+          for (int r = 0; r < a->repeats; ++r)
+            for (std::size_t k = 0; k < schemes.size(); ++k) {
+              const Measure m = measure(*a, rows, th, {{}, schemes[k].scene, schemes[k].sets}, 1);
+              if (m.steps_per_s > best[k].steps_per_s) best[k] = m;
+            }
+          for (std::size_t k = 0; k < schemes.size(); ++k) {
+            const Measure& m = best[k];
+            std::printf("%-10s %10zu %8d %16.3e %16.3e %14.0f %10.1f\n", schemes[k].name, m.particles, th,
+                        m.particle_steps_per_s, m.pairs_per_s, m.bytes_per_particle, m.steps_per_s);
+            auto j = measure_json(rows, th, m);
+            j["name"] = schemes[k].name;
+            j["scene"] = schemes[k].scene;
+            j["sets"] = schemes[k].sets;
+            out["schemes"].push_back(j);
+          }
+        }
+    }
     // Cost of each optional effect, at the first size and the largest thread count.
     const int rows = a->rows.front(), th = a->threads.back();
     struct Named { const char* name; Variant variant; };
     const std::vector<Named> variants{
-        {"thesis preset (baseline)", {{}, ""}},
-        {"without artificial_viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); }, ""}},
-        {"with energy equation", {[](flume::FlumeSpec& s) { s.effects.set(sph::EnergyEquation{}); }, ""}},
-        {"without gravity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::Gravity>(); }, ""}},
-        {"gaussian kernel instead of cubic spline", {[](flume::FlumeSpec& s) { s.kernel = sph::KernelType::Gaussian; }, ""}},
-        {"wendland_c2 kernel instead of cubic spline", {[](flume::FlumeSpec& s) { s.kernel = sph::KernelType::WendlandC2; }, ""}},
-        {"laminar instead of artificial viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::LaminarViscosity{}); }, ""}},
-        {"with density diffusion (fourtakas)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{}); }, ""}},
-        {"with density diffusion (molteni_colagrossi)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{.variant = sph::DensityDiffusion::Variant::MolteniColagrossi}); }, ""}},
-        {"symplectic integrator instead of leap-frog", {[](flume::FlumeSpec& s) { s.integrator = sph::Integrator::Symplectic; }, ""}},
-        {"dummy-particle walls (Adami 2012) instead of Lennard-Jones", {[](flume::FlumeSpec& s) { s.effects.reset<sph::LennardJonesWall>(); s.effects.set(sph::DummyParticleWalls{}); }, ""}},
-        {"with delta-SPH (renormalised gradient)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DeltaSph{}); }, ""}},
-        {"with the Riemann dissipation instead of artificial viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::RiemannDissipation{}); }, ""}},
-        {"with delta-plus particle shifting", {[](flume::FlumeSpec& s) { s.effects.set(sph::DeltaPlusShifting{}); }, ""}},
-        {"modern preset", {{}, "modern"}},
-        {"fourtakas preset (the production preset until 2026-12-17)", {{}, "fourtakas"}},
-        {"with a sponge layer over the last 5 m", {[](flume::FlumeSpec& s) { s.absorber = {flume::AbsorberSpec::Type::Sponge, 5.0, 6.28}; }, ""}},
+        {"thesis preset (baseline)", {{}}},
+        {"without artificial_viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); }}},
+        {"with energy equation", {[](flume::FlumeSpec& s) { s.effects.set(sph::EnergyEquation{}); }}},
+        {"without gravity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::Gravity>(); }}},
+        {"gaussian kernel instead of cubic spline", {[](flume::FlumeSpec& s) { s.kernel = sph::KernelType::Gaussian; }}},
+        {"wendland_c2 kernel instead of cubic spline", {[](flume::FlumeSpec& s) { s.kernel = sph::KernelType::WendlandC2; }}},
+        {"laminar instead of artificial viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::LaminarViscosity{}); }}},
+        {"with density diffusion (fourtakas)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{}); }}},
+        {"with density diffusion (molteni_colagrossi)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DensityDiffusion{.variant = sph::DensityDiffusion::Variant::MolteniColagrossi}); }}},
+        {"symplectic integrator instead of leap-frog", {[](flume::FlumeSpec& s) { s.integrator = sph::Integrator::Symplectic; }}},
+        {"dummy-particle walls (Adami 2012) instead of Lennard-Jones", {[](flume::FlumeSpec& s) { s.effects.reset<sph::LennardJonesWall>(); s.effects.set(sph::DummyParticleWalls{}); }}},
+        {"with delta-SPH (renormalised gradient)", {[](flume::FlumeSpec& s) { s.effects.set(sph::DeltaSph{}); }}},
+        {"with the Riemann dissipation instead of artificial viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); s.effects.set(sph::RiemannDissipation{}); }}},
+        {"with delta-plus particle shifting", {[](flume::FlumeSpec& s) { s.effects.set(sph::DeltaPlusShifting{}); }}},
+        {"modern preset", {{}, "scenes/demo.toml", {"scene.preset=\"modern\""}}},
+        {"fourtakas preset (the production preset until 2026-12-17)", {{}, "scenes/demo.toml", {"scene.preset=\"fourtakas\""}}},
+        {"with a sponge layer over the last 5 m", {[](flume::FlumeSpec& s) { s.absorber = {flume::AbsorberSpec::Type::Sponge, 5.0, 6.28}; }}},
     };
     std::printf("\nCost of each optional effect (%d particles per depth, %d threads): time per step relative to the baseline\n", rows, th);
     out["effects"] = nlohmann::json::array();

@@ -55,7 +55,7 @@ std::uint64_t fluid_pair_pass(const Kernel& kernel, const NeighbourList& list, s
       const double rx = xi - X[j], ry = yi - Y[j];  // r_ij
       const double r2 = rx * rx + ry * ry;
       const bool inside = k < m && r2 < support2 && r2 > 0.0;
-      local += inside ? 1u : 0u;
+      local += static_cast<std::uint64_t>(inside);
       const double F_any = W.grad_over_r_inside(std::sqrt(r2));  // evaluated on every lane, then masked
       const double F = inside ? F_any : 0.0;                     // grad_i W_ij = F r_ij
       const double vx = vxi - VX[j], vy = vyi - VY[j];           // v_ij
