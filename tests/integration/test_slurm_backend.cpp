@@ -53,7 +53,7 @@ nlohmann::json without_wall_time(const fs::path& p) {
 // findings quote ("..., 26 s"); its metrics and the rest of its findings stay as they are.
 nlohmann::json verdict_without_times(const fs::path& p) {
   auto j = without_wall_time(p);
-  static const std::regex seconds("[0-9]+(\\.[0-9]+)? s\\b");
+  static const std::regex seconds("[0-9]+(\\.[0-9]+)?(e[+-]?[0-9]+)? s\\b");
   for (auto& f : j["findings"]) f = std::regex_replace(f.get<std::string>(), seconds, "(time) s");
   return j;
 }
