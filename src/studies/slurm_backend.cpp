@@ -266,6 +266,7 @@ int run_studies_on_slurm(const std::vector<StudyToRun>& studies, Form form, cons
     const auto t0 = std::chrono::steady_clock::now();
     Counts last{-1, -1, -1, -1};
     double last_print = -1e9;
+    std::set<std::string> done;  // ended with their entry read back (each read once)
     for (;;) {
       states = queue_states(arrays);
       Counts c;
@@ -276,9 +277,11 @@ int run_studies_on_slurm(const std::vector<StudyToRun>& studies, Form form, cons
         else ++c.pending;
       }
       for (const auto& [job, t] : watched) {
-        CaseResult probe;
-        if (!states.count(job) && read_cache_entry(t->cache_file, t->scene, probe)) ++c.done;
+        if (states.count(job) || done.count(job)) continue;
+        CaseResult entry;
+        if (read_cache_entry(t->cache_file, t->scene, entry)) done.insert(job);
       }
+      c.done = static_cast<int>(done.size());
       const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (c != last || waited - last_print >= 60) {
         std::fprintf(stderr, "slurm: %s: %d tasks pending, %d running, %d done, %d failed or interrupted (%.0f s)\n",

@@ -53,7 +53,8 @@ nlohmann::json without_wall_time(const fs::path& p) {
 // findings quote ("..., 26 s"); its metrics and the rest of its findings stay as they are.
 nlohmann::json verdict_without_times(const fs::path& p) {
   auto j = without_wall_time(p);
-  static const std::regex seconds("[0-9]+(\\.[0-9]+)?(e[+-]?[0-9]+)? s\\b");
+  // "26 s", "1.22e+03 s", "76.8 and 297 s"
+  static const std::regex seconds("[0-9.]+(e[+-]?[0-9]+)?( and [0-9.]+(e[+-]?[0-9]+)?)? s\\b");
   for (auto& f : j["findings"]) f = std::regex_replace(f.get<std::string>(), seconds, "(time) s");
   return j;
 }
