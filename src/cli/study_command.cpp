@@ -145,36 +145,31 @@ Action add_study_command(CLI::App& app) {
       return exit_ok;
     }
     const studies::SweepOptions sweep{a->jobs, a->no_cache ? "" : a->cache};
+    // The Slurm backend: the study, or every study (accuracy-cost last: it reads the others'
+    // runs.json) under --out (default out/studies).
+    std::vector<studies::StudyToRun> on_slurm;
     if (a->backend == "slurm" && a->name == "all") {
-      // Every study, accuracy-cost last (it reads the others' runs.json), under --out (default out/studies).
-      std::vector<studies::StudyToRun> all;
       const std::string root = a->out.empty() ? "out/studies" : a->out;
       for (const auto& [name, study] : reg)
-        if (name != "accuracy-cost") all.push_back({name, root + "/" + name});
-      if (reg.count("accuracy-cost")) all.push_back({"accuracy-cost", root + "/accuracy-cost"});
-      try {
-        return studies::run_studies_on_slurm(all, form, sweep, a->slurm);
-      } catch (const std::runtime_error& e) {
-        std::cerr << "sphflume study --backend slurm: " << e.what() << "\n";
-        return exit_error;
+        if (name != "accuracy-cost") on_slurm.push_back({name, root + "/" + name});
+      if (reg.count("accuracy-cost")) on_slurm.push_back({"accuracy-cost", root + "/accuracy-cost"});
+    }
+    if (on_slurm.empty()) {
+      if (!reg.count(a->name)) {
+        std::cerr << "sphflume study: no study named '" << a->name << "' (sphflume study --list)\n";
+        return exit_bad_input;
       }
+      const std::string out = a->out.empty() ? "out/studies/" + a->name : a->out;
+      std::filesystem::create_directories(out);
+      if (a->backend != "slurm") return studies::run_study(a->name, out, form, sweep);
+      on_slurm.push_back({a->name, out});
     }
-    const auto it = reg.find(a->name);
-    if (it == reg.end()) {
-      std::cerr << "sphflume study: no study named '" << a->name << "' (sphflume study --list)\n";
-      return exit_bad_input;
+    try {
+      return studies::run_studies_on_slurm(on_slurm, form, sweep, a->slurm);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "sphflume study --backend slurm: " << e.what() << "\n";
+      return exit_error;
     }
-    const std::string out = a->out.empty() ? "out/studies/" + a->name : a->out;
-    std::filesystem::create_directories(out);
-    if (a->backend == "slurm") {
-      try {
-        return studies::run_studies_on_slurm({{a->name, out}}, form, sweep, a->slurm);
-      } catch (const std::runtime_error& e) {
-        std::cerr << "sphflume study --backend slurm: " << e.what() << "\n";
-        return exit_error;
-      }
-    }
-    return studies::run_study(a->name, out, form, sweep);
   };
 }
 
