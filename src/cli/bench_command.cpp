@@ -37,8 +37,8 @@ struct Measure { double steps_per_s, particle_steps_per_s, pairs_per_s, bytes_pe
 // and a change to its spec.
 struct Variant {
   std::function<void(flume::FlumeSpec&)> change;
-  std::string scene;
-  std::vector<std::string> sets;
+  std::string scene = {};
+  std::vector<std::string> sets = {};
 };
 
 Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}, int repeats = 0) {

@@ -54,7 +54,7 @@ std::uint64_t fluid_pair_pass(const Kernel& kernel, const NeighbourList& list, s
       const std::uint32_t j = nb[k];
       const double rx = xi - X[j], ry = yi - Y[j];  // r_ij
       const double r2 = rx * rx + ry * ry;
-      const bool inside = k < m && r2 < support2 && r2 > 0.0;
+      const bool inside = (k < m) & (r2 < support2) & (r2 > 0.0);  // no branches: the loop vectorises
       local += static_cast<std::uint64_t>(inside);
       const double F_any = W.grad_over_r_inside(std::sqrt(r2));  // evaluated on every lane, then masked
       const double F = inside ? F_any : 0.0;                     // grad_i W_ij = F r_ij
@@ -71,7 +71,7 @@ std::uint64_t fluid_pair_pass(const Kernel& kernel, const NeighbourList& list, s
       double coeff = pi_term + PR[j];  // p_i/rho_i^2 + p_j/rho_j^2
       if constexpr (any_pressure<Terms...>) {
         coeff += pressure_coefficient_of<SharedReciprocals>(SPHFLUME_PAIR, terms...);
-        mu_max = std::max(mu_max, (inside && vr < 0.0) ? signal_speed_of<SharedReciprocals>(SPHFLUME_PAIR, terms...) : 0.0);
+        mu_max = std::max(mu_max, (inside & (vr < 0.0)) ? signal_speed_of<SharedReciprocals>(SPHFLUME_PAIR, terms...) : 0.0);
       }
       ax -= coeff * F * rx;  // momentum
       ay -= coeff * F * ry;

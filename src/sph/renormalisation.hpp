@@ -27,6 +27,9 @@ class Renormalisation {
  public:
   // Starts with particle i's own Shepard term V_i W(0).
   explicit Renormalisation(double self_shepard) : S_(self_shepard) {}
+  // From sums a vectorised pass accumulated itself: M_i and the Shepard sum S_i (with the
+  // self term).
+  Renormalisation(const Symmetric2& M, double shepard) : M_(M), S_(shepard) {}
   // Neighbour j at r_ij = x_i - x_j, with volume V_j, grad_i W_ij = F r_ij and W_ij.
   void add(double rx, double ry, double V, double F, double W) {
     // (x_j - x_i) (x) grad_i W_ij = -F r_ij (x) r_ij

@@ -62,7 +62,9 @@ struct DeltaSph {
   }
 
   // <grad rho>_i for every fluid particle (walls: the dummy-particle walls with their
-  // densities, or nullptr).
+  // densities, or nullptr). Each row is one SIMD loop over the padded Verlet row, as the
+  // fluid pair pass (entries beyond the support, padding and coincident particles masked),
+  // summed in row order per lane: the result does not depend on the thread count.
   template <class Kernel>
   void evaluate(const Kernel& W, const NeighbourList& fluid_fluid, const NeighbourList& fluid_wall,
                 const WallParticles* walls, const FluidParticles& f, const std::vector<double>& rho,
@@ -70,34 +72,51 @@ struct DeltaSph {
     const std::size_t n = f.size();
     g.x.resize(n);
     g.y.resize(n);
-    const double support2 = W.support() * W.support();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const double xi = f.x[i], yi = f.y[i], rhoi = rho[i];
-      double sx = 0, sy = 0;  // sum_j (rho_j - rho_i) grad_i W_ij V_j
-      Renormalisation M(f.mass / rhoi * W.W(0.0));
-      auto add = [&](double rx, double ry, double V, double rho_j) {
-        const double r2 = rx * rx + ry * ry;
-        if (r2 >= support2 || r2 <= 0.0) return;
-        const double r = std::sqrt(r2), F = W.grad_over_r_inside(r);
-        M.add(rx, ry, V, F, W.W_inside(r));
-        sx += V * (rho_j - rhoi) * F * rx;
-        sy += V * (rho_j - rhoi) * F * ry;
-      };
-      const std::uint32_t* nb = fluid_fluid.row(i);
-      for (std::uint32_t q = 0; q < fluid_fluid.size(i); ++q) {
-        const std::uint32_t j = nb[q];
-        add(xi - f.x[j], yi - f.y[j], f.mass / rho[j], rho[j]);
-      }
-      if (walls) {
-        const std::uint32_t* nw = fluid_wall.row(i);
-        for (std::uint32_t q = 0; q < fluid_wall.size(i); ++q) {
-          const std::uint32_t k = nw[q];
-          add(xi - walls->x[k], yi - walls->y[k], walls->mass / walls->rho[k], walls->rho[k]);
-        }
-      }
-      M.L().apply(sx, sy, g.x[i], g.y[i]);
+      const Kernel Wi = W;  // a private copy: its constants stay in registers
+      RowSums s{.shepard = f.mass / rho[i] * Wi.W(0.0)};
+      add_row(Wi, fluid_fluid.row(i), fluid_fluid.size(i), fluid_fluid.padded_size(i), f.x[i], f.y[i], rho[i],
+              f.x.data(), f.y.data(), rho.data(), f.mass, s);
+      if (walls)
+        add_row(Wi, fluid_wall.row(i), fluid_wall.size(i), fluid_wall.padded_size(i), f.x[i], f.y[i], rho[i],
+                walls->x.data(), walls->y.data(), walls->rho.data(), walls->mass, s);
+      const Renormalisation M({s.mxx, s.mxy, s.myy}, s.shepard);
+      M.L().apply(s.sx, s.sy, g.x[i], g.y[i]);
     }
+  }
+
+ private:
+  // M_i (renormalisation.hpp), the Shepard sum and sum_j (rho_j - rho_i) grad_i W_ij V_j.
+  struct RowSums {
+    double mxx = 0, mxy = 0, myy = 0, shepard = 0, sx = 0, sy = 0;
+  };
+  template <class Kernel>
+  static void add_row(const Kernel& W, const std::uint32_t* __restrict nb, std::uint32_t m, std::uint32_t padded,
+                      double xi, double yi, double rhoi, const double* __restrict X, const double* __restrict Y,
+                      const double* __restrict RHO, double mass, RowSums& s) {
+    const double support2 = W.support() * W.support();
+    double mxx = s.mxx, mxy = s.mxy, myy = s.myy, shepard = s.shepard, sx = s.sx, sy = s.sy;
+#pragma omp simd reduction(+ : mxx, mxy, myy, shepard, sx, sy)
+    for (std::uint32_t k = 0; k < padded; ++k) {
+      const std::uint32_t j = nb[k];
+      const double rx = xi - X[j], ry = yi - Y[j];  // r_ij
+      const double r2 = rx * rx + ry * ry;
+      const bool inside = (k < m) & (r2 < support2) & (r2 > 0.0);  // no branches: the loop vectorises
+      const double r = std::sqrt(r2);
+      const double F_any = W.grad_over_r_inside(r), W_any = W.W_inside(r);  // every lane, then masked
+      const double V = inside ? mass / RHO[j] : 0.0;
+      const double VF = V * F_any, VW = V * W_any;  // grad_i W_ij = F r_ij
+      // (x_j - x_i) (x) grad_i W_ij = -F r_ij (x) r_ij
+      mxx -= VF * rx * rx;
+      mxy -= VF * rx * ry;
+      myy -= VF * ry * ry;
+      shepard += VW;
+      const double d = RHO[j] - rhoi;
+      sx += VF * d * rx;
+      sy += VF * d * ry;
+    }
+    s = {mxx, mxy, myy, shepard, sx, sy};
   }
 };
 

@@ -107,7 +107,7 @@ void DummyParticleWalls::pressure_pass(const Kernel& kernel, const NeighbourList
       const double rx = xk - X[f], ry = yk - Y[f];  // r_wf
       const double r2 = rx * rx + ry * ry;
       const double W_any = W.W_inside(std::sqrt(r2));  // evaluated on every lane, then masked
-      const double Wk = (q < m && r2 < support2) ? W_any : 0.0;
+      const double Wk = ((q < m) & (r2 < support2)) ? W_any : 0.0;
       sw += Wk;
       spw += P[f] * Wk;
       srx += RHO[f] * rx * Wk;
@@ -160,7 +160,7 @@ std::uint64_t DummyParticleWalls::fluid_wall_pass(const Kernel& kernel, const Ne
       const std::uint32_t k = nb[q];
       const double rx = xi - WX[k], ry = yi - WY[k];
       const double r2 = rx * rx + ry * ry;
-      const bool inside = q < m && r2 < support2 && r2 > 0.0;
+      const bool inside = (q < m) & (r2 < support2) & (r2 > 0.0);
       local += inside ? 1u : 0u;
       const double F_any = W.grad_over_r_inside(std::sqrt(r2));  // evaluated on every lane, then masked
       const double F = inside ? F_any : 0.0;
@@ -176,7 +176,7 @@ std::uint64_t DummyParticleWalls::fluid_wall_pass(const Kernel& kernel, const Ne
 #define SPHFLUME_PAIR i_32, k, rx, ry, r2, F, vx, vy, vr, rhoi, rho_k, ci, WC[k], r2e, rho_k, rho_sum
         if constexpr (any_pressure<Terms...>) {
           coeff += pressure_coefficient_of<DirectDivision>(SPHFLUME_PAIR, terms...);
-          mu_max = std::max(mu_max, (inside && vr < 0.0) ? signal_speed_of<DirectDivision>(SPHFLUME_PAIR, terms...) : 0.0);
+          mu_max = std::max(mu_max, (inside & (vr < 0.0)) ? signal_speed_of<DirectDivision>(SPHFLUME_PAIR, terms...) : 0.0);
         }
         if constexpr (any_velocity<Terms...>) {
           const double kv = velocity_factor_of<DirectDivision>(SPHFLUME_PAIR, terms...);

@@ -80,7 +80,7 @@ void LennardJonesWall::pass(const NeighbourList& wall_list, const WallParticles&
       const std::uint32_t j = nb[k];
       const double rx = xi - WX[j], ry = yi - WY[j];
       const double r2 = rx * rx + ry * ry;
-      const bool inside = k < m && r2 < r02 && r2 > 0.0;
+      const bool inside = (k < m) & (r2 < r02) & (r2 > 0.0);
       const double F = inside ? factor_inside(strength, r02, inside ? r2 : r02) : 0.0;  // on every lane, then masked
       fx += F * rx;
       fy += F * ry;
