@@ -150,11 +150,14 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   }
   const double top = spec_.wall_height_m;
   const std::uint16_t paddle_body = piston_ ? 1 : 0;
+  // Where the paddle stands at t = 0 (a trajectory may start away from rest): its particles
+  // are placed there, and the water laid against it.
+  const double paddle_start = piston_ ? (*piston_)(0.0).dx : 0.0;
   for (int k = 0; k < layers; ++k) {
     for (double y = bed_height(spec_.bed, x_right) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
       walls.add(x_right + k * ws, y, 0);
     for (double y = bed_height(spec_.bed, x_left) - 0.5 * dx + ws; y <= top + 1e-9; y += ws)
-      walls.add(x_left - k * ws, y, paddle_body);
+      walls.add(x_left + paddle_start - k * ws, y, paddle_body);
   }
   for (const ObstacleSpec& o : spec_.obstacles) {
     solid_lines_.push_back(inset_polygon(o.polygon, 0.5 * dx));
@@ -240,7 +243,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
   for (long j = 0; j < rows; ++j) {
     const double y = d - (j + 0.5) * dx;  // rows counted down from the surface
     const double shift = (staggered && (j % 2 == 1)) ? 0.5 * dx : 0.0;
-    const double x0 = spec_.column_m ? spec_.column_m->first : 0.0, x1 = spec_.column_m ? spec_.column_m->second : L;
+    const double x0 = spec_.column_m ? spec_.column_m->first : paddle_start, x1 = spec_.column_m ? spec_.column_m->second : L;
     const double x_first = x0 + 0.5 * dx + shift, x_last = x1 - 0.5 * dx - shift;
     for (long i = 0;; ++i) {
       const double x = x_first + static_cast<double>(i) * dx;
@@ -269,6 +272,10 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
     fluid.id[i] = static_cast<std::uint32_t>(i);
   }
   if (fluid.size() == 0) throw std::invalid_argument("flume: no water particles fit the tank");
+  // The paddle's rest positions: the solver adds the motion's displacement, X(0) at t = 0.
+  if (paddle_start != 0.0)
+    for (std::size_t k = 0; k < walls.size(); ++k)
+      if (walls.body[k] == paddle_body && paddle_body == 1) walls.x0[k] -= paddle_start;
 
   std::vector<sph::BodyMotion> motions(2);
   if (piston_) {

@@ -65,7 +65,14 @@ struct WavemakerSpec {
   double repeat_s = 0;        // multisine: the signal's period
   std::vector<SineComponent> components;  // multisine
   std::string trajectory_csv; // measured paddle displacement (t, x) instead of the sine
+  // The record in the tank's frame and the simulation's clock: t = t_record - time_offset_s,
+  // x = x_record (in metres) + the shift that puts the paddle at start_position_m at t = 0.
   std::vector<double> trajectory_t, trajectory_x;
+  // Between samples: a natural cubic spline (position, velocity and acceleration continuous;
+  // the default) or straight lines (the velocity jumps at every sample, the acceleration is 0).
+  enum class Interpolation { Cubic, Linear } trajectory_interpolation = Interpolation::Cubic;
+  double trajectory_time_offset_s = 0;            // as given (summary.json)
+  std::optional<double> trajectory_start_position_m;  // as given; without it the record's own position at t = 0
 };
 
 // Absorber at the far end. "none": a plain wall (the thesis's "no treatment"). "sponge": a

@@ -4,12 +4,30 @@
 #include <cmath>
 #include <numbers>
 
+#include <gsl/gsl_spline.h>
+
 namespace flume {
+
+struct PistonMotion::Spline {
+  gsl_spline* s;
+  Spline(const std::vector<double>& t, const std::vector<double>& x) : s(gsl_spline_alloc(gsl_interp_cspline, t.size())) {
+    gsl_spline_init(s, t.data(), x.data(), t.size());
+  }
+  ~Spline() { gsl_spline_free(s); }
+  Spline(const Spline&) = delete;
+  Spline& operator=(const Spline&) = delete;
+  double x(double t) const { return gsl_spline_eval(s, t, nullptr); }
+  double v(double t) const { return gsl_spline_eval_deriv(s, t, nullptr); }
+  double a(double t) const { return gsl_spline_eval_deriv2(s, t, nullptr); }
+};
 
 PistonMotion::PistonMotion(const WavemakerSpec& s)
     : half_stroke_(0.5 * s.stroke_m),
       omega_(s.period_s > 0 ? 2.0 * std::numbers::pi / s.period_s : 0.0),
       ramp_s_(s.ramp_periods * s.period_s), second_(s.second_order_amplitude_m), t_(s.trajectory_t), x_(s.trajectory_x) {
+  if (t_.size() >= 3 && s.trajectory_interpolation == WavemakerSpec::Interpolation::Cubic) {
+    spline_ = std::make_shared<const Spline>(t_, x_);
+  }
   if (s.signal == WavemakerSpec::Signal::Multisine) {
     ramp_s_ = s.ramp_s;
     for (const auto& c : s.components) sines_.push_back({0.5 * c.stroke_m, 2.0 * std::numbers::pi / c.period_s, c.phase_rad});
@@ -19,9 +37,15 @@ PistonMotion::PistonMotion(const WavemakerSpec& s)
 sph::RigidState PistonMotion::operator()(double t) const {
   sph::RigidState r;
   if (!t_.empty()) {
-    // Linear interpolation of the record; held at its ends.
+    // Held at the record's ends.
     if (t <= t_.front()) { r.dx = x_.front(); return r; }
     if (t >= t_.back()) { r.dx = x_.back(); return r; }
+    if (spline_) {
+      r.dx = spline_->x(t);
+      r.vx = spline_->v(t);
+      r.ax = spline_->a(t);
+      return r;
+    }
     const auto it = std::upper_bound(t_.begin(), t_.end(), t);
     const std::size_t k = static_cast<std::size_t>(it - t_.begin());
     const double slope = (x_[k] - x_[k - 1]) / (t_[k] - t_[k - 1]);
@@ -66,6 +90,21 @@ sph::RigidState PistonMotion::operator()(double t) const {
 double PistonMotion::max_speed_mps() const {
   if (!t_.empty()) {
     double m = 0;
+    if (spline_) {
+      // On each interval the spline's acceleration is linear: |dX/dt| is largest at a sample or
+      // where the acceleration changes sign.
+      const Spline& sp = *spline_;
+      for (std::size_t k = 0; k < t_.size(); ++k) {
+        m = std::max(m, std::abs(sp.v(t_[k])));
+        if (k + 1 == t_.size()) break;
+        const double a0 = sp.a(t_[k]), a1 = sp.a(t_[k + 1]);
+        if ((a0 < 0) != (a1 < 0) && a0 != a1) {
+          const double tz = t_[k] + (t_[k + 1] - t_[k]) * a0 / (a0 - a1);
+          m = std::max(m, std::abs(sp.v(std::clamp(tz, t_[k], t_[k + 1]))));
+        }
+      }
+      return m;
+    }
     for (std::size_t k = 1; k < t_.size(); ++k)
       m = std::max(m, std::abs((x_[k] - x_[k - 1]) / (t_[k] - t_[k - 1])));
     return m;

@@ -1,7 +1,10 @@
 // Piston wavemaker motion: X(t) = (S/2) sin(omega t) times a smooth ramp, a multisine
 // sum_j (S_j/2) sin(omega_j t + phi_j) times the same ramp, or a measured displacement record
-// interpolated linearly (thesis sec. II, piston wavemaker).
+// interpolated by a natural cubic spline (GSL's cspline: X, dX/dt and d2X/dt2 continuous, the
+// second derivative zero at the record's ends) or linearly (thesis sec. II, piston wavemaker).
+// Outside the record the paddle rests at the record's end positions.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "flume/flume_spec.hpp"
@@ -22,6 +25,8 @@ class PistonMotion {
   struct Sine { double half_stroke, omega, phase; };
   std::vector<Sine> sines_;    // multisine components, if any
   std::vector<double> t_, x_;  // trajectory record, if any
+  struct Spline;                        // the record's cubic spline (piston.cpp; GSL, evaluated without an accelerator)
+  std::shared_ptr<const Spline> spline_;
 };
 
 }  // namespace flume

@@ -31,6 +31,7 @@ RunWriter::RunWriter(const std::string& dir, const flume::Flume& flume, bool pro
   for (const auto& g : spec.gauges) gauge_names_.push_back(g.name);
   for (const auto& p : spec.probes) probe_names_.push_back(p.name);
   gauge_eta.resize(spec.gauges.size());
+  if (spec.wavemaker.type == flume::WavemakerSpec::Type::Piston) paddle_.emplace(spec.wavemaker);
   if (spec.output.frame_interval_s > 0) std::filesystem::create_directories(dir + "/frames");
 }
 
@@ -122,6 +123,17 @@ void RunWriter::write_tables() {
       e.out() << "\n";
     }
     e.commit();
+  });
+  if (paddle_) keeping_going([&] {
+    // The paddle's prescribed motion at the gauge times: position (from x = 0, the rest
+    // position the gauges are measured from), velocity and acceleration.
+    AtomicTextFile p(dir_ + "/paddle.csv");
+    p.out() << "t,x,u,a\n";
+    for (double t : gauge_t) {
+      const sph::RigidState m = (*paddle_)(t);
+      p.out() << t << "," << m.dx << "," << m.vx << "," << m.ax << "\n";
+    }
+    p.commit();
   });
   if (!probe_names_.empty()) keeping_going([&] {
     AtomicTextFile p(dir_ + "/probes.csv");
@@ -269,7 +281,12 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
   const auto& wm = spec.wavemaker;
   if (wm.type == flume::WavemakerSpec::Type::Piston) {
     json w = {{"type", "piston"}};
-    if (!wm.trajectory_csv.empty()) w["trajectory_csv"] = wm.trajectory_csv;
+    if (!wm.trajectory_csv.empty()) {
+      w["trajectory_csv"] = wm.trajectory_csv;
+      w["interpolation"] = wm.trajectory_interpolation == flume::WavemakerSpec::Interpolation::Cubic ? "cubic" : "linear";
+      w["time_offset_s"] = wm.trajectory_time_offset_s;
+      w["start_position_m"] = flume::PistonMotion(wm)(0.0).dx;  // where the paddle stands at t = 0
+    }
     if (wm.period_s > 0) {
       const auto lw = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2());
       w["period_s"] = wm.period_s;

@@ -4,6 +4,7 @@
 #pragma once
 #include <fstream>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,6 +64,7 @@ class RunWriter : public flume::RunObserver {
   std::vector<double> energy_rows_;  // t, kinetic, potential, total, elastic, max_speed, wall_work, wall_exchange per row
   std::vector<double> probe_rows_;   // t, then u, v per probe, per row
   std::vector<double> frame_times_;
+  std::optional<flume::PistonMotion> paddle_;  // a piston's prescribed motion: paddle.csv at the gauge times
   nlohmann::json header_;
   std::string write_failure_;
   template <class Write> void keeping_going(Write&& write);  // runs write, notes a WriteError

@@ -13,7 +13,9 @@
 
 #include "flume/flume.hpp"
 #include "flume/piston.hpp"
+#include "io/outputs.hpp"
 #include "io/scene.hpp"
+#include "flume/simulation.hpp"
 
 BOOST_AUTO_TEST_CASE(demo_lattice_count) {
   const auto spec = io::load_scene(std::string(SPHFLUME_SOURCE_DIR) + "/scenes/demo_thesis.toml");
@@ -111,14 +113,14 @@ BOOST_AUTO_TEST_CASE(piston_motion_and_trajectory) {
   const double e = 1e-6;  // during the ramp the velocity is the derivative of the displacement
   BOOST_TEST(std::abs((m(1.3 + e).dx - m(1.3 - e).dx) / (2 * e) - m(1.3).vx) < 1e-8);
 
-  // A trajectory CSV is interpolated linearly, held at its ends.
+  // A trajectory CSV with interpolation = "linear" is interpolated linearly, held at its ends.
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "sphflume_traj_test";
   fs::create_directories(dir);
   std::ofstream(dir / "paddle.csv") << "t,x\n0,0\n1,0.02\n2,-0.01\n";
   std::ofstream(dir / "s.toml") << "[scene]\nname = \"t\"\nduration_s = 1\n[fluid]\ndepth_m = 0.5\n[resolution]\n"
                                    "particles_per_depth = 8\n[tank]\nlength_m = 3\n[wavemaker]\ntype = \"piston\"\n"
-                                   "trajectory_csv = \"paddle.csv\"\n";
+                                   "trajectory_csv = \"paddle.csv\"\ninterpolation = \"linear\"\n";
   const auto spec = io::load_scene((dir / "s.toml").string());
   const flume::PistonMotion tm(spec.wavemaker);
   BOOST_TEST(std::abs(tm(0.5).dx - 0.01) < 1e-15);
@@ -126,6 +128,110 @@ BOOST_AUTO_TEST_CASE(piston_motion_and_trajectory) {
   BOOST_TEST(std::abs(tm(1.5).vx + 0.03) < 1e-15);
   BOOST_TEST(tm(5.0).dx == -0.01);
   BOOST_TEST(tm(5.0).vx == 0.0);
+  fs::remove_all(dir);
+}
+
+// The default interpolation is a natural cubic spline: for a smooth record sampled at 50 Hz
+// it returns the motion's velocity and acceleration, continuous across the samples (what the
+// dummy walls' pressure needs), and the sound-speed rule sees the record's true peak speed.
+BOOST_AUTO_TEST_CASE(trajectory_cubic_spline) {
+  flume::WavemakerSpec s;
+  s.type = flume::WavemakerSpec::Type::Piston;
+  const double w = std::numbers::pi, A = 0.05, dt = 0.02;
+  for (int k = 0; k <= 200; ++k) {
+    s.trajectory_t.push_back(k * dt);
+    s.trajectory_x.push_back(A * std::sin(w * k * dt));
+  }
+  const flume::PistonMotion m(s);
+  BOOST_TEST((s.trajectory_interpolation == flume::WavemakerSpec::Interpolation::Cubic));
+  double ex = 0, ev = 0, ea = 0, jump_v = 0, jump_a = 0;
+  for (double t = 0.5; t < 3.5; t += 0.0037) {  // away from the natural ends
+    ex = std::max(ex, std::abs(m(t).dx - A * std::sin(w * t)));
+    ev = std::max(ev, std::abs(m(t).vx - A * w * std::cos(w * t)));
+    ea = std::max(ea, std::abs(m(t).ax + A * w * w * std::sin(w * t)));
+  }
+  for (int k = 25; k < 175; ++k) {  // across each sample: no jump in velocity or acceleration
+    const double tk = k * dt, e = 1e-9;
+    jump_v = std::max(jump_v, std::abs(m(tk + e).vx - m(tk - e).vx));
+    jump_a = std::max(jump_a, std::abs(m(tk + e).ax - m(tk - e).ax));
+  }
+  // The cubic spline's error bounds (Hall & Meyer 1976) with max |d4X/dt4| = A w^4: 5/384 dt^4,
+  // 1/24 dt^3 and 3/8 dt^2 times it; away from its ends the natural spline meets them too.
+  const double f4 = A * std::pow(w, 4);
+  BOOST_TEST(ex < 5.0 / 384 * std::pow(dt, 4) * f4);
+  BOOST_TEST(ev < 1.0 / 24 * std::pow(dt, 3) * f4);
+  BOOST_TEST(ea < 3.0 / 8 * std::pow(dt, 2) * f4);
+  BOOST_TEST(jump_v < 1e-9);
+  BOOST_TEST(jump_a < 1e-6);
+  BOOST_TEST(std::abs(m.max_speed_mps() - A * w) < 1e-5 * A * w);
+}
+
+// A lab record: the clock starting at 12 s (time_offset_s), times in ms and positions in mm
+// in named columns among others, the paddle pulled back before its stroke (start_position_m).
+// The water is laid against the paddle where it starts, and the run is the same, to the bit,
+// as the run of the equivalent record already in the tank's frame and the run's clock.
+BOOST_AUTO_TEST_CASE(trajectory_from_a_lab_record) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sphflume_lab_record_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream lab(dir / "lab.csv");
+    lab << "time_ms,gauge1_mm,paddle_mm\n";
+    for (int k = 0; k <= 200; ++k) {
+      const double t = 12.0 + 0.01 * k, s = std::clamp((t - 12.4) / 1.0, 0.0, 1.0);
+      char row[96];
+      std::snprintf(row, sizeof row, "%.3f,%.2f,%.6f\n", 1000 * t, 0.5 * k, -40 + 60 * (0.5 - 0.5 * std::cos(std::numbers::pi * s)));
+      lab << row;
+    }
+  }
+  const std::string head = "[scene]\nname = \"lab\"\nduration_s = 0.3\nsettle_s = 0.2\n[fluid]\ndepth_m = 0.3\n"
+                           "[resolution]\nparticles_per_depth = 8\n[tank]\nlength_m = 1.5\n[wavemaker]\ntype = \"piston\"\n";
+  std::ofstream(dir / "lab.toml") << head << "trajectory_csv = \"lab.csv\"\ntime_column = \"time_ms\"\ntime_unit = \"ms\"\n"
+                                             "position_column = \"paddle_mm\"\nposition_unit = \"mm\"\ntime_offset_s = 12.2\n"
+                                             "start_position_m = -0.05\n";
+  const auto lab = io::load_scene((dir / "lab.toml").string());
+  const auto& wl = lab.wavemaker;
+  BOOST_TEST(wl.trajectory_t.size() == 201u);
+  BOOST_TEST(std::abs(wl.trajectory_t.front() + 0.2) < 1e-12);   // 12.0 s of the record is t = -0.2 s
+  BOOST_TEST(std::abs(wl.trajectory_t.back() - 1.8) < 1e-12);
+  BOOST_TEST(std::abs(wl.trajectory_x.front() + 0.05) < 1e-12);  // at rest, shifted from -40 mm to -0.05 m
+  BOOST_TEST(std::abs(wl.trajectory_x.back() - 0.01) < 1e-12);   // +20 mm - 40 mm + the same shift
+  const flume::PistonMotion m(wl);
+  BOOST_TEST(std::abs(m(0.0).dx + 0.05) < 1e-15);
+
+  // The equivalent record, written from the transformed samples (17 digits: the same doubles).
+  {
+    std::ofstream eq(dir / "equivalent.csv");
+    eq << "t,x\n";
+    for (std::size_t k = 0; k < wl.trajectory_t.size(); ++k) {
+      char row[96];
+      std::snprintf(row, sizeof row, "%.17g,%.17g\n", wl.trajectory_t[k], wl.trajectory_x[k]);
+      eq << row;
+    }
+  }
+  std::ofstream(dir / "equivalent.toml") << head << "trajectory_csv = \"equivalent.csv\"\n";
+  const auto eq = io::load_scene((dir / "equivalent.toml").string());
+  BOOST_TEST(eq.wavemaker.trajectory_t == wl.trajectory_t);
+  BOOST_TEST(eq.wavemaker.trajectory_x == wl.trajectory_x);
+
+  flume::Flume a(lab), b(eq);
+  // Water against the paddle where it starts: its first column half a spacing in front of the
+  // paddle's face (the face is half a spacing in front of its first layer, at X(0) - dx/2).
+  const auto& fa = a.solver().fluid();
+  const double dx = lab.spacing_m, x_min = *std::min_element(fa.x.begin(), fa.x.end());
+  BOOST_TEST(std::abs(x_min - (-0.05 + 0.5 * dx)) < 1e-12);
+  BOOST_TEST(std::abs(a.paddle_x(0.0) - (-0.05 - 0.5 * dx)) < 1e-12);
+  double paddle_front = -1e9;
+  const auto& wa = a.solver().walls();
+  for (std::size_t k = 0; k < wa.size(); ++k)
+    if (wa.body[k] == 1) paddle_front = std::max(paddle_front, wa.x[k]);
+  BOOST_TEST(std::abs(paddle_front - (-0.05 - 0.5 * dx)) < 1e-12);
+  flume::RunObserver quiet;
+  flume::run(a, flume::schedule_of(lab), quiet);
+  flume::run(b, flume::schedule_of(eq), quiet);
+  BOOST_TEST(io::state_fingerprint(a.solver().fluid()) == io::state_fingerprint(b.solver().fluid()));
+  BOOST_TEST(a.solver().time() == b.solver().time());
   fs::remove_all(dir);
 }
 

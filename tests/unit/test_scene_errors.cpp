@@ -294,6 +294,50 @@ BOOST_AUTO_TEST_CASE(every_malformed_scene_fails_the_same_way_through_the_cli) {
   fs::remove_all(dir);
 }
 
+// A lab record's keys (named columns, units, clock offset, start position): each mistake is
+// refused with file, line and key, through `sphflume run`, nothing written.
+BOOST_AUTO_TEST_CASE(lab_record_keys_fail_cleanly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sphflume_lab_record_cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream lab(dir / "lab.csv");
+    lab << "time_ms,gauge1_mm,paddle_mm\n";
+    for (int k = 0; k <= 400; ++k) lab << 12000 + 10 * k << ",0.0," << (k < 100 ? -40 : -40 + 0.1 * (k - 100)) << "\n";
+    std::ofstream(dir / "plain.csv") << "12000,0.0,-40\n12010,0.0,-39\n12020,0.0,-38\n";
+  }
+  const std::string columns = "trajectory_csv = \"lab.csv\"\ntime_column = \"time_ms\"\ntime_unit = \"ms\"\n"
+                              "position_column = \"paddle_mm\"\nposition_unit = \"mm\"";  // lines 12-16
+  struct LabCase { const char* what; std::string traj; const char* extra; int line; const char* key; const char* why; };
+  const LabCase lab_cases[] = {
+      {"a column the header lacks", "trajectory_csv = \"lab.csv\"\ntime_column = \"time_ms\"\ntime_unit = \"ms\"\n"
+       "position_column = \"paddle\"\nposition_unit = \"mm\"", "", 12, "wavemaker.trajectory_csv", "no column named \"paddle\""},
+      {"named columns, no header", "trajectory_csv = \"plain.csv\"\ntime_column = \"time_ms\"\ntime_unit = \"ms\"\n"
+       "position_column = 3\nposition_unit = \"mm\"", "", 12, "wavemaker.trajectory_csv", "no header line"},
+      {"an unknown unit", "trajectory_csv = \"lab.csv\"\ntime_column = \"time_ms\"\ntime_unit = \"min\"\n"
+       "position_column = \"paddle_mm\"\nposition_unit = \"mm\"", "", 14, "wavemaker.time_unit", "is not one of"},
+      {"column 0", "trajectory_csv = \"lab.csv\"\ntime_column = 0\ntime_unit = \"ms\"\nposition_column = 3\nposition_unit = \"mm\"",
+       "", 13, "wavemaker.time_column", "out of range"},
+      {"the clock offset after the record", columns, "time_offset_s = 16.5", 17, "wavemaker.time_offset_s", "before the record's last time"},
+      {"a start that leaves the tank", columns, "start_position_m = -0.9", 12, "wavemaker.trajectory_csv", "a quarter of the tank length"},
+      {"an interpolation that does not exist", columns, "interpolation = \"quintic\"", 17, "wavemaker.interpolation", "is not one of"},
+  };
+  for (const auto& c : lab_cases) {
+    std::string text = replace_line(good, 16, "x = 1.0");  // no period: gauges in metres
+    text = replace_line(text, 13, c.extra);
+    text = replace_line(text, 12, c.traj);
+    const fs::path scene = dir / "lab.toml";
+    std::ofstream(scene) << text;
+    const CliOutcome o = run_cli_on(scene, dir);
+    BOOST_TEST(o.rc == 2, c.what << ": exit code " << o.rc << ": " << o.log);
+    BOOST_TEST(o.log.find("lab.toml:" + std::to_string(c.line) + ":") != std::string::npos, c.what << ": " << o.log);
+    BOOST_TEST(o.log.find(c.key) != std::string::npos, c.what << ": " << o.log);
+    BOOST_TEST(o.log.find(c.why) != std::string::npos, c.what << ": " << o.log);
+  }
+  fs::remove_all(dir);
+}
+
 BOOST_AUTO_TEST_CASE(hostile_trajectory_files_and_scene_files_fail_cleanly) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "sphflume_hostile_files_cli";

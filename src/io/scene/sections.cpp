@@ -147,9 +147,23 @@ void read_tank(Context& c, flume::FlumeSpec& s) {
     if (s.column_m->second - s.column_m->first < 2 * s.spacing_m)
       throw SceneError(file, c.column_line, "fluid.column_m", "the column must be at least two particle spacings wide");
   }
-  if (const double travel = s.paddle_travel_m(); travel > 0.25 * s.length_m)
+  if (const double travel = s.paddle_travel_m(); travel > 0.25 * s.length_m) {
+    const auto& w = s.wavemaker;
+    if (!w.trajectory_x.empty()) {
+      // Name the sample: the record's row and time (before the scene's offset).
+      std::size_t k = 0;
+      for (std::size_t j = 0; j < w.trajectory_x.size(); ++j)
+        if (std::abs(w.trajectory_x[j]) > std::abs(w.trajectory_x[k])) k = j;
+      throw SceneError(file, c.trajectory_line, "wavemaker.trajectory_csv",
+                       "the paddle reaches x = " + shown(w.trajectory_x[k]) + " m (data row " + std::to_string(k + 1) +
+                           ", record time " + shown(w.trajectory_t[k] + w.trajectory_time_offset_s) +
+                           " s" + (w.trajectory_start_position_m ? ", after start_position_m's shift" : "") +
+                           "): more than a quarter of the tank length from x = 0 (the paddle's travel is limited to " +
+                           shown(0.25 * s.length_m) + " m)");
+    }
     throw SceneError(file, c.wavemaker_line, "wavemaker.stroke_m", "the paddle travel (" + std::to_string(travel) +
                      " m) exceeds a quarter of the tank length");
+  }
   c.tank_line = tank.line();
 }
 

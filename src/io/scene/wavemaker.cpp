@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "io/scene/reader.hpp"
+#include "flume/piston.hpp"
 #include "waves/wavemaker.hpp"
 
 namespace io::scene {
@@ -33,44 +34,103 @@ std::string trajectory_text(const std::string& csv, SceneFiles* files, const std
   return text.str();
 }
 
+// Which columns of the record hold t and x: 0-based indices, or names to find in its header.
+struct Columns {
+  std::size_t time = 0, position = 1;
+  std::string time_name, position_name;  // set: look the column up in the header line
+  bool exactly_two = true;                // neither key given: the file has exactly the two columns
+};
+
+std::vector<std::string> fields_of(std::string s) {
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::replace(s.begin(), s.end(), '\t', ' ');
+  std::istringstream is(s);
+  std::vector<std::string> f;
+  for (std::string w; is >> w;) f.push_back(w);
+  return f;
+}
+
+bool parse_number(const std::string& w, double& v) {
+  std::istringstream is(w);
+  return (is >> v) && (is >> std::ws).eof();
+}
+
 std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, SceneFiles* files, const std::string& file,
-                                                        long line, const std::string& key) {
+                                                        long line, const std::string& key, Columns cols) {
   std::istringstream in(trajectory_text(csv, files, file, line, key));
   std::vector<std::pair<double, double>> rows;
   std::string s;
   long ln = 0;
   bool header_seen = false;
+  const bool by_name = !cols.time_name.empty() || !cols.position_name.empty();
+  auto at = [&](long l) { return csv + ":" + std::to_string(l) + ": "; };
+  const std::string what = cols.exactly_two ? "two numbers t, x" : "numbers in the time and position columns";
   while (std::getline(in, s)) {
     ++ln;
     if (ln == 1 && s.rfind("\xEF\xBB\xBF", 0) == 0) s.erase(0, 3);  // a UTF-8 byte-order mark is not data
     if (!s.empty() && s.back() == '\r') s.pop_back();
     if (s.empty() || s[0] == '#') continue;
-    std::replace(s.begin(), s.end(), ',', ' ');
-    std::istringstream is(s);
-    double t, x;
-    if (!(is >> t >> x)) {
-      // One header line of names is allowed before the data: a line whose first field is not
-      // a number. A row that starts with a number and then fails is an error, not a header.
-      std::istringstream first(s);
-      std::string word;
-      first >> word;
-      std::transform(word.begin(), word.end(), word.begin(), [](unsigned char ch) { return std::tolower(ch); });
-      const bool non_finite = word.find("nan") != std::string::npos || word.find("inf") != std::string::npos;
-      const bool numeric = !word.empty() && (std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-' ||
-                                             word[0] == '+' || word[0] == '.');
-      if (rows.empty() && !header_seen && !numeric && !non_finite) { header_seen = true; continue; }
-      throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": expected two numbers t, x");
+    const std::vector<std::string> f = fields_of(s);
+    if (f.empty()) continue;
+    double first = 0;
+    // One header line of names is allowed before the data: a line whose first field is not a
+    // number (nor a non-finite one). A row that starts with a number and then fails is an error.
+    if (rows.empty() && !header_seen && !parse_number(f[0], first)) {
+      std::string w = f[0];
+      std::transform(w.begin(), w.end(), w.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      const bool non_finite = w.find("nan") != std::string::npos || w.find("inf") != std::string::npos;
+      const bool numeric = std::isdigit(static_cast<unsigned char>(w[0])) || w[0] == '-' || w[0] == '+' || w[0] == '.';
+      if (!numeric && !non_finite) {
+        header_seen = true;
+        auto find = [&](const std::string& name, std::size_t& index, const char* which) {
+          if (name.empty()) return;
+          const auto it = std::find(f.begin(), f.end(), name);
+          if (it == f.end()) {
+            std::string names;
+            for (const auto& n : f) names += (names.empty() ? "" : ", ") + n;
+            throw SceneError(file, line, key, at(ln) + "no column named \"" + name + "\" for the " + which + " (the header has " + names + ")");
+          }
+          index = static_cast<std::size_t>(it - f.begin());
+        };
+        find(cols.time_name, cols.time, "time");
+        find(cols.position_name, cols.position, "position");
+        continue;
+      }
     }
-    if (is >> std::ws; !is.eof())
-      throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": expected two numbers t, x, found more columns");
-    if (!std::isfinite(t) || !std::isfinite(x))
-      throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": non-finite value");
-    if (!rows.empty() && t <= rows.back().first)
-      throw SceneError(file, line, key, csv + ":" + std::to_string(ln) + ": times must increase");
+    if (by_name && !header_seen)
+      throw SceneError(file, line, key, at(ln) + "columns are named in the scene but the file has no header line before its data");
+    if (cols.exactly_two && f.size() > 2) throw SceneError(file, line, key, at(ln) + "expected " + what + ", found more columns");
+    double t = 0, x = 0;
+    const std::size_t need = std::max(cols.time, cols.position) + 1;
+    if (f.size() < need || !parse_number(f[cols.time], t) || !parse_number(f[cols.position], x)) {
+      // "nan" or "inf" is a number of a kind, but not a usable one: say so.
+      auto non_finite = [](std::string w) {
+        std::transform(w.begin(), w.end(), w.begin(), [](unsigned char ch) { return std::tolower(ch); });
+        return w.find("nan") != std::string::npos || w.find("inf") != std::string::npos;
+      };
+      const bool nf = f.size() >= need && (non_finite(f[cols.time]) || non_finite(f[cols.position]));
+      throw SceneError(file, line, key, at(ln) + (nf ? "non-finite value" : "expected " + what));
+    }
+    if (!std::isfinite(t) || !std::isfinite(x)) throw SceneError(file, line, key, at(ln) + "non-finite value");
+    if (!rows.empty() && t <= rows.back().first) throw SceneError(file, line, key, at(ln) + "times must increase");
     rows.emplace_back(t, x);
   }
   if (rows.size() < 2) throw SceneError(file, line, key, csv + " needs at least two rows of t, x");
   return rows;
+}
+
+// A column given as a 1-based number or as a name in the file's header line.
+void read_column(Reader& wm, const char* k, std::size_t& index, std::string& name) {
+  const toml::node* n = wm.node(k);
+  if (!n) return;
+  if (n->is_string()) {
+    name = n->as_string()->get();
+    if (name.empty()) wm.fail(k, "must name a column of the header line, or number it from 1");
+  } else if (n->is_integer()) {
+    index = static_cast<std::size_t>(wm.integer(k, std::nullopt, 1, 1000) - 1);
+  } else {
+    wm.fail(k, "must be a column number (from 1) or a name in the file's header line");
+  }
 }
 }  // namespace
 
@@ -89,12 +149,44 @@ void read_wavemaker(Context& c, flume::FlumeSpec& s) {
         std::string csv = wm.string("trajectory_csv", std::nullopt);
         namespace fs = std::filesystem;
         if (fs::path(csv).is_relative()) csv = (fs::path(file).parent_path() / csv).string();
-        for (const char* k : {"stroke_m", "height_m", "ramp_periods", "order"})
+        for (const char* k : {"stroke_m", "height_m", "ramp_periods", "order", "signal"})
           if (wt->contains(k)) wm.fail(k, "cannot be combined with trajectory_csv");
         c.trajectory_line = wm.line_of_key("trajectory_csv");
-        const auto rows = read_trajectory(csv, c.files, file, wm.line_of_key("trajectory_csv"), "wavemaker.trajectory_csv");
+        Columns cols;
+        read_column(wm, "time_column", cols.time, cols.time_name);
+        read_column(wm, "position_column", cols.position, cols.position_name);
+        cols.exactly_two = !wt->contains("time_column") && !wt->contains("position_column");
+        if (!cols.exactly_two && cols.time_name.empty() && cols.position_name.empty() && cols.time == cols.position)
+          wm.fail("position_column", "is the same column as time_column");
+        const std::string t_unit = wm.string("time_unit", "s", {"s", "ms"});
+        const std::string x_unit = wm.string("position_unit", "m", {"m", "cm", "mm"});
+        const double t_scale = t_unit == "ms" ? 1e-3 : 1.0, x_scale = x_unit == "mm" ? 1e-3 : x_unit == "cm" ? 1e-2 : 1.0;
+        w.trajectory_interpolation = wm.string("interpolation", "cubic", {"cubic", "linear"}) == "linear"
+                                         ? flume::WavemakerSpec::Interpolation::Linear
+                                         : flume::WavemakerSpec::Interpolation::Cubic;
+        const auto rows = read_trajectory(csv, c.files, file, wm.line_of_key("trajectory_csv"), "wavemaker.trajectory_csv", cols);
         w.trajectory_csv = csv;
-        for (const auto& [t, x] : rows) { w.trajectory_t.push_back(t); w.trajectory_x.push_back(x); }
+        // The record's clock: t = 0 of the run is the record's time_offset_s.
+        w.trajectory_time_offset_s = wm.number("time_offset_s", 0.0, -1e6, 1e6);
+        const double t_end = rows.back().first * t_scale;
+        if (w.trajectory_time_offset_s >= t_end)
+          wm.fail("time_offset_s", "= " + shown(w.trajectory_time_offset_s) + " s is not before the record's last time (" +
+                                       shown(t_end) + " s): the record would be over before the run starts");
+        for (const auto& [t, x] : rows) {
+          w.trajectory_t.push_back(t * t_scale - w.trajectory_time_offset_s);
+          w.trajectory_x.push_back(x * x_scale);
+        }
+        for (std::size_t k = 1; k < w.trajectory_t.size(); ++k)
+          if (!(w.trajectory_t[k] > w.trajectory_t[k - 1]))
+            wm.fail("time_offset_s", "leaves two of the record's times equal in double precision (rows " + std::to_string(k) +
+                                         " and " + std::to_string(k + 1) + " of the data)");
+        // Where the paddle starts: the record's own position at t = 0, or start_position_m (every
+        // sample shifted by the same amount, so the paddle's motion is the record's).
+        w.trajectory_start_position_m = wm.optional_number("start_position_m", -1e4, 1e4);
+        if (w.trajectory_start_position_m) {
+          const double shift = *w.trajectory_start_position_m - flume::PistonMotion(w)(0.0).dx;
+          for (double& x : w.trajectory_x) x += shift;
+        }
         w.period_s = wm.number("period_s", 0.0, 0, 1e4);  // optional: for "L" gauges and reporting
       } else if (wm.string("signal", "regular", {"regular", "multisine"}) == "multisine") {
         // A periodic broadband signal (waves::piston_multisine); no single period.
