@@ -116,6 +116,7 @@ add_library(sphflume_core STATIC
   src/waves/obstacle.cpp
   src/waves/reflection.cpp
   src/waves/damped_oscillation.cpp
+  src/waves/solitary.cpp
   src/waves/stream_function.cpp
   src/reference/fd_weights.cpp
   src/reference/potential_tank.cpp

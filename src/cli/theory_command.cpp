@@ -17,6 +17,7 @@
 #include "io/plots.hpp"
 #include "waves/dispersion.hpp"
 #include "waves/obstacle.hpp"
+#include "waves/solitary.hpp"
 #include "waves/stream_function.hpp"
 #include "waves/wavemaker.hpp"
 
@@ -28,6 +29,59 @@ struct TheoryArgs {
   int modes = 300, order = 1;
   std::string paddle = "piston";
 };
+
+struct SolitaryArgs {
+  double depth = 0, height = 0, dt = 0.002, g = waves::standard_gravity;
+  std::string trajectory;
+  int points = 81;
+};
+
+// `sphflume theory solitary`: the solitary wave's speed and profile, and Goring's (1978) piston
+// trajectory as a CSV the wavemaker reads (src/waves/solitary.hpp).
+int print_solitary(const SolitaryArgs& a) {
+  const waves::SolitaryWave w{a.depth, a.height, a.g};
+  waves::PistonTrajectory p;
+  try {
+    p = waves::goring_piston(w, a.dt);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "sphflume theory solitary: " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  // The profile over the wave's effective length, +-3.8 / kappa from the crest (eta > 0.2 % of H).
+  const double reach = 3.8 / w.kappa();
+  nlohmann::json profile = {{"x", nlohmann::json::array()}, {"eta", nlohmann::json::array()}};
+  for (int i = 0; i < a.points; ++i) {
+    const double x = -reach + 2 * reach * i / (a.points - 1);
+    profile["x"].push_back(x);
+    profile["eta"].push_back(w.elevation_m(x));
+  }
+  double u_max = 0;
+  for (double u : p.u_mps) u_max = std::max(u_max, u);
+  nlohmann::json j = {{"depth", a.depth}, {"height", a.height}, {"height_over_depth", a.height / a.depth},
+                      {"kappa", w.kappa()}, {"effective_length", 2 * reach},
+                      {"celerity_first_order", w.celerity_first_order_mps()},
+                      {"celerity_third_order", w.celerity_third_order_mps()},
+                      {"piston", {{"stroke_theory", p.stroke_m}, {"stroke", p.x_m.back()}, {"duration", p.duration_s},
+                                  {"max_speed", u_max}, {"samples", p.t_s.size()}, {"dt", a.dt}}},
+                      {"profile_first_order", profile}};
+  if (!a.trajectory.empty()) {
+    try {
+      io::AtomicTextFile f(a.trajectory);
+      f.out().precision(12);
+      f.out() << "# Goring (1978) piston for a solitary wave: H = " << a.height << " m on d = " << a.depth
+              << " m (sphflume theory solitary); position from rest, t from the start of the motion\n";
+      f.out() << "t_s,x_m\n";
+      for (std::size_t k = 0; k < p.t_s.size(); ++k) f.out() << p.t_s[k] << "," << p.x_m[k] << "\n";
+      f.commit();
+    } catch (const std::exception& e) {
+      std::cerr << "sphflume theory solitary: cannot write " << a.trajectory << ": " << e.what() << "\n";
+      return exit_bad_input;
+    }
+    j["trajectory_csv"] = a.trajectory;
+  }
+  std::cout << j.dump(2) << "\n";
+  return exit_ok;
+}
 
 struct StreamFunctionArgs {
   double depth = 0, period = 0, height = 0, current_value = 0;
@@ -269,13 +323,25 @@ Action add_theory_command(CLI::App& app) {
       ->check(CLI::Range(1, 100));
   stream->add_option("--points", sf->points, "Points of the surface and the crest profile (default 65)")
       ->check(CLI::Range(2, 10000));
+  auto sol = std::make_shared<SolitaryArgs>();
+  CLI::App* solitary = theory->add_subcommand(
+      "solitary",
+      "Solitary wave of height H on depth d: speed (first order, and Grimshaw's 1971 third order), first-order "
+      "profile, and Goring's (1978) piston trajectory (--trajectory FILE: a t_s,x_m CSV for [wavemaker] "
+      "trajectory_csv)");
+  solitary->add_option("--depth", sol->depth, "Water depth d [m]")->required()->check(CLI::PositiveNumber);
+  solitary->add_option("--height", sol->height, "Wave height H [m], 0 < H/d <= 0.6")->required()->check(CLI::PositiveNumber);
+  solitary->add_option("--trajectory", sol->trajectory, "Write the piston's trajectory to this CSV");
+  solitary->add_option("--dt", sol->dt, "Trajectory time step [s] (default 0.002; RK4)")->check(CLI::PositiveNumber);
+  solitary->add_option("--points", sol->points, "Points of the profile (default 81)")->check(CLI::Range(2, 10000));
   auto fig_dir = std::make_shared<std::string>("out/theory");
   CLI::App* figs = theory->add_subcommand(
       "figures", "The report's theory section: Kr and Kt of submerged rectangles against kh, and the "
                  "obstacle solver's convergence with modes (CSV, PNG, PDF, section.tex)");
   figs->add_option("--out", *fig_dir, "Output directory (default out/theory)");
-  return [a, disp, bies, obs, figs, fig_dir, so, ho, stream, sf]() -> int {
+  return [a, disp, bies, obs, figs, fig_dir, so, ho, stream, sf, solitary, sol]() -> int {
     if (figs->parsed()) return write_theory_figures(*fig_dir);
+    if (solitary->parsed()) return print_solitary(*sol);
     if (stream->parsed()) return print_stream_function(*sf);
     if (obs->parsed()) {
       if (!(a->height < a->depth)) {

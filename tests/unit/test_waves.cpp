@@ -15,6 +15,7 @@
 #include "waves/harmonics.hpp"
 #include "waves/obstacle.hpp"
 #include "waves/reflection.hpp"
+#include "waves/solitary.hpp"
 #include "waves/wavemaker.hpp"
 
 BOOST_AUTO_TEST_CASE(dispersion_spot_values_thesis_case_1) {
@@ -362,4 +363,31 @@ BOOST_AUTO_TEST_CASE(second_harmonic_split_recovers_bound_and_free_waves) {
   BOOST_TEST(std::abs(std::remainder(s.free_phase - pf, 2 * std::numbers::pi)) < 0.05);
   BOOST_TEST(s.rms_residual_m < 1.5e-4);
   BOOST_CHECK_THROW(waves::split_second_harmonic({1.0}, {1e-3}, {0.0}, kb, kf), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(goring_piston_for_a_solitary_wave) {
+  // Goring's (1978) paddle: its peak speed is the wave's depth-mean velocity under the crest,
+  // c H / (d + H); its stroke is the wave's excess volume 2 H / kappa over the depth, S =
+  // sqrt(16 H d / 3), up to the water above the still level at the paddle while it moves
+  // (at most H/d of it); it starts and ends at rest. Grimshaw's speed lies between the linear
+  // sqrt(g d) and the first-order sqrt(g (d + H)).
+  for (double e : {0.1, 0.3}) {
+    const double d = 0.5, H = e * d;
+    const waves::SolitaryWave w{d, H};
+    const auto p = waves::goring_piston(w, 5e-4);
+    const double c = w.celerity_first_order_mps();
+    double u_max = 0;
+    for (double u : p.u_mps) u_max = std::max(u_max, u);
+    BOOST_TEST_INFO("H/d " << e << ": peak speed " << u_max << ", stroke " << p.x_m.back() << " against " << p.stroke_m);
+    BOOST_TEST(std::abs(u_max / (c * H / (d + H)) - 1) < 1e-4);
+    BOOST_TEST(std::abs(p.stroke_m - std::sqrt(16 * H * d / 3)) < 1e-12);
+    BOOST_TEST(std::abs(p.x_m.back() / p.stroke_m - 1) < e);
+    BOOST_TEST(p.u_mps.front() < 0.003 * u_max);
+    BOOST_TEST(p.u_mps.back() < 0.003 * u_max);
+    const double c3 = w.celerity_third_order_mps(), c0 = std::sqrt(waves::standard_gravity * d);
+    BOOST_TEST((c3 > c0 && c3 < c));
+    BOOST_TEST(std::abs(w.elevation_m(0.0) - H) < 1e-15);
+  }
+  BOOST_CHECK_THROW(waves::goring_piston({0.5, 0.4}, 1e-3), std::invalid_argument);  // H/d = 0.8
+  BOOST_CHECK_THROW(waves::goring_piston({0.5, 0.05}, 1.0), std::invalid_argument);  // dt too coarse
 }
