@@ -219,6 +219,7 @@ sphflume_test(test_open_boundary_short regression-short tests/regression/test_op
 sphflume_test(test_validation_short regression-short tests/regression/test_validation_short.cpp)
 sphflume_test(test_breakwater_short regression-short tests/regression/test_breakwater_short.cpp)
 sphflume_test(test_second_order_short regression-short tests/regression/test_second_order_short.cpp)
+sphflume_test(test_solitary_short regression-short tests/regression/test_solitary_short.cpp)
 sphflume_test(test_reference_flume regression-short tests/regression/test_reference_flume.cpp)
 sphflume_test(test_restart stability tests/stability/test_restart.cpp)
 sphflume_test(test_blowup stability tests/stability/test_blowup.cpp)
