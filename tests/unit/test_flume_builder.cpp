@@ -217,7 +217,7 @@ BOOST_AUTO_TEST_CASE(trajectory_from_a_lab_record) {
 
   flume::Flume a(lab), b(eq);
   // Water against the paddle where it starts: its first column half a spacing in front of the
-  // paddle's face (the face is half a spacing in front of its first layer, at X(0) - dx/2).
+  // paddle's face at X(0), whose first layer of wall particles is at X(0) - dx/2.
   const auto& fa = a.solver().fluid();
   const double dx = lab.spacing_m, x_min = *std::min_element(fa.x.begin(), fa.x.end());
   BOOST_TEST(std::abs(x_min - (-0.05 + 0.5 * dx)) < 1e-12);
