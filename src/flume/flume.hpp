@@ -33,12 +33,18 @@ class Flume {
   int wall_layers() const { return wall_layers_; }
   // Elevations at the gauges (above each gauge's zero) and velocity and pressure at the probes, now.
   std::vector<double> gauge_elevations() const;
-  // Zeroes every gauge on the water as it is now, as a laboratory zeroes its gauges on the
-  // still water before the paddle starts; run() does this after settling.
+  // Reads every gauge on the water as it is now, relative to the still-water level: the level
+  // the water settled to (run() does this after settling). A gauge whose zero is "settled"
+  // reads from there on, as a laboratory zeroes its gauges on the still water before the
+  // paddle starts.
   void zero_gauges();
+  // What gauge k subtracts from the surface's height above the still-water level: its settled
+  // reading ("settled"), 0 ("still") or -depth ("none").
+  double gauge_offset(std::size_t k) const;
   // Sets the scene's initial wave (spec.initial_wave) in the water as it is now; run() does
   // this at t = 0, after settling and zeroing the gauges.
   void start_initial_wave();
+  // The settled readings (relative to the still-water level; empty without settling).
   const std::vector<double>& gauge_zeros() const { return gauge_zero_; }
   void set_gauge_zeros(std::vector<double> zeros) { gauge_zero_ = std::move(zeros); }  // a checkpoint's
   std::vector<double> probe_readings() const;  // u [m/s], v [m/s], p [Pa] per probe
@@ -53,7 +59,7 @@ class Flume {
   std::unique_ptr<PistonMotion> piston_;
   std::vector<std::vector<Point>> solid_lines_;  // obstacles' first wall-particle polygons
   int wall_layers_ = 1;             // wall-particle layers behind each solid surface
-  std::vector<double> gauge_zero_;  // still-water reading of each gauge [m]
+  std::vector<double> gauge_zero_;  // each gauge's reading after settling, above the still-water level [m]
   std::unique_ptr<sph::Solver> solver_;
 };
 

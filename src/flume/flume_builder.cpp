@@ -318,9 +318,18 @@ std::vector<double> Flume::gauge_elevations() const {
     const GaugeSpec& g = spec_.gauges[k];
     out.push_back(free_surface_elevation(solver_->fluid(), spec_.kernel, h, spec_.spacing_m, g.x_m,
                                          bed_y(g.x_m), still_level()).elevation_m -
-                  (k < gauge_zero_.size() ? gauge_zero_[k] : 0.0));
+                  gauge_offset(k));
   }
   return out;
+}
+
+double Flume::gauge_offset(std::size_t k) const {
+  switch (spec_.gauges[k].zero) {
+    case GaugeSpec::Zero::Still: return 0.0;
+    case GaugeSpec::Zero::None: return -still_level();
+    case GaugeSpec::Zero::Settled: break;
+  }
+  return k < gauge_zero_.size() ? gauge_zero_[k] : 0.0;
 }
 
 void Flume::start_initial_wave() {
@@ -338,7 +347,9 @@ void Flume::start_initial_wave() {
 
 void Flume::zero_gauges() {
   gauge_zero_.clear();
-  gauge_zero_ = gauge_elevations();
+  std::vector<double> settled = gauge_elevations();  // offsets of "still" gauges (0) are all there is yet
+  for (std::size_t k = 0; k < settled.size(); ++k) settled[k] += gauge_offset(k);
+  gauge_zero_ = std::move(settled);
 }
 
 std::vector<double> Flume::probe_readings() const {

@@ -118,6 +118,11 @@ struct GaugeSpec {
   std::string name;
   std::string x_text;  // as written: "3.2" or "1.5L"
   double x_m = 0;      // resolved position
+  // What the gauge reads from: the level the water settled to before t = 0 (as a laboratory
+  // zeroes its gauges on the still water; the default), the still-water level depth_m, or
+  // nothing (the surface's height above y = 0).
+  enum class Zero { Settled, Still, None } zero = Zero::Settled;
+  static constexpr const char* zero_names[] = {"settled", "still", "none"};
 };
 
 struct ProbeSpec {

@@ -271,8 +271,17 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
   json gauges = json::array();
   for (std::size_t k = 0; k < spec.gauges.size(); ++k) {
     const auto& g = spec.gauges[k];
-    gauges.push_back({{"name", g.name}, {"x_m", g.x_m}, {"x", g.x_text},
-                      {"zero_offset_m", k < fl.gauge_zeros().size() ? fl.gauge_zeros()[k] : 0.0}});
+    // zero_offset_m: what the gauge subtracts from the surface's height above the still-water
+    // level; settled_level_m: where the water settled at the gauge before t = 0 (the still
+    // level's drift; absent without settling).
+    nlohmann::json gj = {{"name", g.name}, {"x_m", g.x_m}, {"x", g.x_text},
+                         {"zero", flume::GaugeSpec::zero_names[static_cast<int>(g.zero)]},
+                         {"zero_offset_m", fl.gauge_offset(k)}};
+    if (k < fl.gauge_zeros().size()) {
+      gj["settled_level_m"] = fl.gauge_zeros()[k];
+      gj["settled_level_dx"] = fl.gauge_zeros()[k] / spec.spacing_m;
+    }
+    gauges.push_back(gj);
   }
   j["gauges"] = gauges;
   json probes = json::array();

@@ -360,3 +360,37 @@ spacing = 3
         if (w.x[k] > x0 - 1e-9) BOOST_TEST_REQUIRE(std::hypot(f.x[i] - w.x[k], f.y[i] - w.y[k]) >= 0.75 * dx - 1e-12);
   }
 }
+
+// Gauge zeros: three gauges at one place read from the settled level, the still-water level
+// and nothing. At t = 0 the first reads 0, the second the still level's drift while settling,
+// the third the depth plus that drift; they differ by constants ever after.
+BOOST_AUTO_TEST_CASE(gauge_zero_choices) {
+  const std::string scene = "[scene]\nname = \"z\"\nduration_s = 0.1\nsettle_s = 0.3\n[fluid]\ndepth_m = 0.3\n"
+                            "[resolution]\nparticles_per_depth = 8\n[tank]\nlength_m = 1.2\n"
+                            "[[gauge]]\nname = \"settled\"\nx = 0.6\n"
+                            "[[gauge]]\nname = \"still\"\nx = 0.6\nzero = \"still\"\n"
+                            "[[gauge]]\nname = \"none\"\nx = 0.6\nzero = \"none\"\n";
+  const auto spec = io::parse_scene(scene, "zeros.toml");
+  flume::Flume fl(spec);
+  struct First : flume::RunObserver {
+    std::vector<std::vector<double>> rows;
+    void on_gauges(const flume::Flume& f) override { rows.push_back(f.gauge_elevations()); }
+  } rec;
+  const auto res = flume::run(fl, flume::schedule_of(spec), rec);
+  BOOST_REQUIRE(res.health.ok);
+  BOOST_REQUIRE(fl.gauge_zeros().size() == 3u);
+  const double drift = fl.gauge_zeros()[0];
+  BOOST_TEST(drift == fl.gauge_zeros()[1]);
+  BOOST_TEST(drift == fl.gauge_zeros()[2]);
+  BOOST_TEST(rec.rows.front()[0] == 0.0);
+  BOOST_TEST(std::abs(rec.rows.front()[1] - drift) < 1e-15);
+  BOOST_TEST(std::abs(rec.rows.front()[2] - (0.3 + drift)) < 1e-15);
+  BOOST_TEST(fl.gauge_offset(0) == drift);
+  BOOST_TEST(fl.gauge_offset(1) == 0.0);
+  BOOST_TEST(fl.gauge_offset(2) == -0.3);
+  for (const auto& r : rec.rows) {
+    BOOST_TEST(std::abs(r[1] - r[0] - drift) < 1e-12);
+    BOOST_TEST(std::abs(r[2] - r[0] - (0.3 + drift)) < 1e-12);
+  }
+  BOOST_TEST_MESSAGE("still level after 0.3 s of settling: " << drift / spec.spacing_m << " dx");
+}

@@ -65,6 +65,7 @@ const Case cases[] = {
     {"unknown choice", 11, "type = \"flap\"", 11, "wavemaker.type"},
     {"gauge outside the tank", 16, "x = 3.5", 16, "gauge[0].x"},
     {"bad wavelength text", 16, "x = \"1.5 wavelengths\"", 16, "gauge[0].x"},
+    {"unknown gauge zero", 16, "x = \"0.5L\"\nzero = \"sometimes\"", 17, "gauge[0].zero"},
     {"unknown effect", 18, "effects = [\"artificial_viscosity\", \"gravity\", \"lennard_jones_wall\", \"magic\"]", 18, "physics.effects"},
     {"parameters of an unlisted effect", 18, "effects = [\"gravity\", \"lennard_jones_wall\"]", 19, "physics.artificial_viscosity"},
     {"stroke larger than the tank", 13, "stroke_m = 2.0", 10, "wavemaker.stroke_m"},

@@ -296,6 +296,8 @@ void read_gauges_and_probes(Context& c, flume::FlumeSpec& s) {
     g.x_m = parse_gauge_x(*xn, file, r.full("x"), wave, g.x_text);
     if (g.x_m <= 0 || g.x_m >= s.length_m)
       r.fail("x", "gauge at x = " + std::to_string(g.x_m) + " m lies outside the tank (0, " + std::to_string(s.length_m) + ")");
+    const std::string zero = r.string("zero", "settled", {"settled", "still", "none"});
+    g.zero = zero == "still" ? flume::GaugeSpec::Zero::Still : zero == "none" ? flume::GaugeSpec::Zero::None : flume::GaugeSpec::Zero::Settled;
     s.gauges.push_back(g);
   });
   read_list("probe", [&](Reader& r, int idx) {
