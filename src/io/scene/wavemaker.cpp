@@ -50,6 +50,12 @@ std::vector<std::string> fields_of(std::string s) {
   return f;
 }
 
+// "nan" or "inf" in a field: a number of a kind, but not a usable one (nor a header's name).
+bool names_non_finite(std::string w) {
+  std::transform(w.begin(), w.end(), w.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  return w.find("nan") != std::string::npos || w.find("inf") != std::string::npos;
+}
+
 bool parse_number(const std::string& w, double& v) {
   std::istringstream is(w);
   return (is >> v) && (is >> std::ws).eof();
@@ -72,15 +78,12 @@ std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, S
     if (s.empty() || s[0] == '#') continue;
     const std::vector<std::string> f = fields_of(s);
     if (f.empty()) continue;
-    double first = 0;
     // One header line of names is allowed before the data: a line whose first field is not a
     // number (nor a non-finite one). A row that starts with a number and then fails is an error.
-    if (rows.empty() && !header_seen && !parse_number(f[0], first)) {
-      std::string w = f[0];
-      std::transform(w.begin(), w.end(), w.begin(), [](unsigned char ch) { return std::tolower(ch); });
-      const bool non_finite = w.find("nan") != std::string::npos || w.find("inf") != std::string::npos;
-      const bool numeric = std::isdigit(static_cast<unsigned char>(w[0])) || w[0] == '-' || w[0] == '+' || w[0] == '.';
-      if (!numeric && !non_finite) {
+    if (double first = 0; rows.empty() && !header_seen && !parse_number(f[0], first)) {
+      const char c0 = f[0][0];
+      const bool numeric = std::isdigit(static_cast<unsigned char>(c0)) || c0 == '-' || c0 == '+' || c0 == '.';
+      if (!numeric && !names_non_finite(f[0])) {
         header_seen = true;
         auto find = [&](const std::string& name, std::size_t& index, const char* which) {
           if (name.empty()) return;
@@ -103,12 +106,7 @@ std::vector<std::pair<double, double>> read_trajectory(const std::string& csv, S
     double t = 0, x = 0;
     const std::size_t need = std::max(cols.time, cols.position) + 1;
     if (f.size() < need || !parse_number(f[cols.time], t) || !parse_number(f[cols.position], x)) {
-      // "nan" or "inf" is a number of a kind, but not a usable one: say so.
-      auto non_finite = [](std::string w) {
-        std::transform(w.begin(), w.end(), w.begin(), [](unsigned char ch) { return std::tolower(ch); });
-        return w.find("nan") != std::string::npos || w.find("inf") != std::string::npos;
-      };
-      const bool nf = f.size() >= need && (non_finite(f[cols.time]) || non_finite(f[cols.position]));
+      const bool nf = f.size() >= need && (names_non_finite(f[cols.time]) || names_non_finite(f[cols.position]));
       throw SceneError(file, line, key, at(ln) + (nf ? "non-finite value" : "expected " + what));
     }
     if (!std::isfinite(t) || !std::isfinite(x)) throw SceneError(file, line, key, at(ln) + "non-finite value");
