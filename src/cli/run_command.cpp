@@ -246,7 +246,7 @@ Action add_run_command(CLI::App& app) {
                                  {"celerity_error_percent", d.celerity_error_percent},
                                  {"gauges", d.x.size()}};
     }
-    if (!spec.runups.empty()) summary["runup"] = io::runup_json(spec, writer.gauge_t, writer.runup_m);
+    if (!spec.runups.empty()) summary["runup"] = io::runup_json(*fl, writer.gauge_t, writer.runup_m);
     if (spec.initial_wave.type == flume::InitialWaveSpec::Type::Standing && result.health.ok && !result.interrupted)
       summary["standing_wave"] = io::standing_wave_json(spec, fl->sound_speed(), writer.gauge_t, writer.gauge_eta);
     if (args->figures && !writer.gauge_t.empty() && !result.interrupted && writer.write_failure().empty()) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "flume/flume_spec.hpp"
+#include "flume/gauges.hpp"
 #include "flume/piston.hpp"
 #include "sph/solver.hpp"
 
@@ -48,7 +49,13 @@ class Flume {
   const std::vector<double>& gauge_zeros() const { return gauge_zero_; }
   void set_gauge_zeros(std::vector<double> zeros) { gauge_zero_ = std::move(zeros); }  // a checkpoint's
   std::vector<double> probe_readings() const;  // u [m/s], v [m/s], p [Pa] per probe
-  std::vector<double> runup_heights() const;   // per run-up gauge, above the still-water level [m]
+  // Run-up now, per run-up gauge, above its zero [m]; what gauge k subtracts from the height
+  // above the still-water level: its settled reading ("settled"; 0 where the line was dry at
+  // rest), 0 ("still") or -depth ("none"); zero_gauges() takes the settled readings.
+  std::vector<double> runup_heights() const;
+  double runup_offset(std::size_t k) const;
+  const std::vector<double>& runup_zeros() const { return runup_zero_; }
+  void set_runup_zeros(std::vector<double> zeros) { runup_zero_ = std::move(zeros); }  // a checkpoint's
   // Energy per metre of flume width [J/m]: kinetic, potential (from y = 0) and the elastic
   // energy the weakly-compressible fluid stores by compression (Tait EOS).
   struct Energy { double kinetic, potential, elastic; double total() const { return kinetic + potential + elastic; } };
@@ -56,11 +63,13 @@ class Flume {
 
  private:
   long count_outside(bool with_obstacles) const;
+  RunupSample runup_sample(const RunupSpec& r) const;  // above the still-water level
   FlumeSpec spec_;
   std::unique_ptr<PistonMotion> piston_;
   std::vector<std::vector<Point>> solid_lines_;  // obstacles' first wall-particle polygons
   int wall_layers_ = 1;             // wall-particle layers behind each solid surface
   std::vector<double> gauge_zero_;  // each gauge's reading after settling, above the still-water level [m]
+  std::vector<double> runup_zero_;  // each run-up gauge's, likewise (0 where its line was dry)
   std::unique_ptr<sph::Solver> solver_;
 };
 

@@ -350,6 +350,11 @@ void Flume::zero_gauges() {
   std::vector<double> settled = gauge_elevations();  // offsets of "still" gauges (0) are all there is yet
   for (std::size_t k = 0; k < settled.size(); ++k) settled[k] += gauge_offset(k);
   gauge_zero_ = std::move(settled);
+  runup_zero_.clear();
+  for (const RunupSpec& r : spec_.runups) {
+    const RunupSample at_rest = runup_sample(r);
+    runup_zero_.push_back(at_rest.wet ? at_rest.height_m : 0.0);
+  }
 }
 
 std::vector<double> Flume::probe_readings() const {
@@ -363,11 +368,23 @@ std::vector<double> Flume::probe_readings() const {
   return out;
 }
 
+RunupSample Flume::runup_sample(const RunupSpec& r) const {
+  return runup(solver_->fluid(), r.from.x, r.from.y, r.to.x, r.to.y, r.band_dx * spec_.spacing_m, spec_.spacing_m,
+               still_level());
+}
+
+double Flume::runup_offset(std::size_t k) const {
+  switch (spec_.runups[k].zero) {
+    case GaugeSpec::Zero::Still: return 0.0;
+    case GaugeSpec::Zero::None: return -still_level();
+    case GaugeSpec::Zero::Settled: break;
+  }
+  return k < runup_zero_.size() ? runup_zero_[k] : 0.0;
+}
+
 std::vector<double> Flume::runup_heights() const {
   std::vector<double> out;
-  for (const RunupSpec& r : spec_.runups)
-    out.push_back(runup(solver_->fluid(), r.from.x, r.from.y, r.to.x, r.to.y, r.band_dx * spec_.spacing_m,
-                        spec_.spacing_m, still_level()).height_m);
+  for (std::size_t k = 0; k < spec_.runups.size(); ++k) out.push_back(runup_sample(spec_.runups[k]).height_m - runup_offset(k));
   return out;
 }
 

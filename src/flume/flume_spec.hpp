@@ -52,7 +52,9 @@ struct WavemakerSpec {
   // "regular": X(t) = S/2 sin(omega t). "multisine": a periodic broadband signal, the sum of
   // the components (odd multiples of 1/repeat_s in a frequency band, each stroke scaled by
   // Biesel's transfer function for a target height, Schroeder phases), repeating every repeat_s.
-  enum class Signal { Regular, Multisine } signal = Signal::Regular;
+  // "solitary": Goring's (1978) piston for a solitary wave of height_m, held in trajectory_t/x
+  // (no trajectory_csv) and followed by the cubic spline.
+  enum class Signal { Regular, Multisine, Solitary } signal = Signal::Regular;
   double period_s = 0;        // regular motion's period (0 for a multisine)
   double stroke_m = 0;        // full excursion S (given, or from height_m via Biesel); multisine: sum of S_j
   std::optional<double> height_m;  // target height; the stroke is derived if given (multisine: per component)
@@ -132,6 +134,9 @@ struct RunupSpec {
   std::string name;
   Point from, to;        // [m]
   double band_dx = 1.5;  // [dx]
+  // What it reads from, as a surface gauge (GaugeSpec::Zero): its reading on the settled water
+  // (the shoreline at rest; the default), the still-water level, or nothing (the height above y = 0).
+  GaugeSpec::Zero zero = GaugeSpec::Zero::Settled;
 };
 
 struct ProbeSpec {

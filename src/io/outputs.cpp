@@ -21,6 +21,7 @@
 #include "sph/binary_io.hpp"
 #include "io/vtu_writer.hpp"
 #include "waves/dispersion.hpp"
+#include "waves/solitary.hpp"
 #include "waves/wavemaker.hpp"
 
 namespace io {
@@ -323,6 +324,13 @@ nlohmann::json summary_json(const flume::Flume& fl, const flume::RunResult& r, i
         if (wm.order == 2) w["second_order_amplitude_m"] = wm.second_order_amplitude_m;
       }
     }
+    if (wm.signal == flume::WavemakerSpec::Signal::Solitary) {
+      w["signal"] = "solitary";
+      w["height_m"] = *wm.height_m;
+      w["stroke_m"] = wm.stroke_m;
+      w["motion_duration_s"] = wm.trajectory_t.back();
+      w["celerity_third_order_mps"] = waves::SolitaryWave{spec.depth_m, *wm.height_m}.celerity_third_order_mps();
+    }
     if (wm.signal == flume::WavemakerSpec::Signal::Multisine) {
       w["signal"] = "multisine";
       w["repeat_s"] = wm.repeat_s;
@@ -359,14 +367,18 @@ nlohmann::json wave_heights_json(const flume::FlumeSpec& spec, const std::vector
   return out;
 }
 
-nlohmann::json runup_json(const flume::FlumeSpec& spec, const std::vector<double>& t,
+nlohmann::json runup_json(const flume::Flume& fl, const std::vector<double>& t,
                            const std::vector<std::vector<double>>& runup_m) {
+  const flume::FlumeSpec& spec = fl.spec();
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t k = 0; k < spec.runups.size() && k < runup_m.size(); ++k) {
     const auto& u = spec.runups[k];
     const double sin_beta = (u.to.y - u.from.y) / std::hypot(u.to.x - u.from.x, u.to.y - u.from.y);
     nlohmann::json r = {{"name", u.name}, {"line_m", {{u.from.x, u.from.y}, {u.to.x, u.to.y}}}, {"band_dx", u.band_dx},
-                        {"resolution_m", spec.spacing_m * sin_beta}};
+                        {"resolution_m", spec.spacing_m * sin_beta},
+                        {"zero", flume::GaugeSpec::zero_names[static_cast<int>(u.zero)]}, {"zero_offset_m", fl.runup_offset(k)}};
+    // The reading on the settled water above the still level (the shoreline at rest; absent without settling).
+    if (k < fl.runup_zeros().size()) r["settled_reading_m"] = fl.runup_zeros()[k];
     if (!runup_m[k].empty()) {
       const auto top = std::max_element(runup_m[k].begin(), runup_m[k].end());
       r["max_m"] = *top;

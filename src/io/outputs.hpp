@@ -81,9 +81,10 @@ void write_gauge_table(const std::string& path, const std::vector<std::string>& 
 std::string state_fingerprint(const sph::FluidParticles& f);
 
 nlohmann::json summary_json(const flume::Flume& flume, const flume::RunResult& result, int threads);
-// Each run-up gauge's line, band, resolution (dx sin beta), largest run-up above the still level,
-// when it came, and its reading at t = 0 (runup.csv holds the series).
-nlohmann::json runup_json(const flume::FlumeSpec& spec, const std::vector<double>& t,
+// Each run-up gauge's line, band, resolution (dx sin beta), zero (and the settled reading it
+// subtracts), largest run-up above its zero, when it came, and its reading at t = 0 (runup.csv
+// holds the series).
+nlohmann::json runup_json(const flume::Flume& flume, const std::vector<double>& t,
                           const std::vector<std::vector<double>>& runup_m);
 // Steady wave height at every gauge against Biesel (regular piston waves only).
 nlohmann::json wave_heights_json(const flume::FlumeSpec& spec, const std::vector<double>& t,

@@ -31,7 +31,7 @@ std::string cache_file_of(const std::string& run_cache, const std::string& canon
 nlohmann::json cache_entry_json(const CaseResult& r, const std::string& scene) {
   const auto& h = r.run.health;
   const auto& ts = r.run.time_step;
-  return {{"format", 3}, {"scene", scene}, {"particles", r.particles}, {"particle_steps", r.particle_steps},
+  return {{"format", 4}, {"scene", scene}, {"particles", r.particles}, {"particle_steps", r.particle_steps},
           {"health", {{"ok", h.ok}, {"quantity", h.quantity}, {"detail", h.detail}, {"step", h.step},
                       {"time_s", h.time_s}, {"particle", h.particle}, {"value", h.value}}},
           {"wall_time_s", r.run.wall_time_s}, {"steps", r.run.steps}, {"settle_steps", r.run.settle_steps},
@@ -40,7 +40,7 @@ nlohmann::json cache_entry_json(const CaseResult& r, const std::string& scene) {
           {"time_step", {{"min_dt_s", ts.min_dt_s}, {"max_dt_s", ts.max_dt_s}, {"mean_dt_s", ts.mean_dt_s},
                          {"limited_by_courant", ts.limited_by_courant}, {"limited_by_viscous", ts.limited_by_viscous},
                          {"limited_by_force", ts.limited_by_force}, {"limited_by_output", ts.limited_by_output}}},
-          {"t", r.t}, {"eta", r.eta}, {"probe", r.probe}, {"x_max", r.x_max}, {"energy_t", r.energy_t},
+          {"t", r.t}, {"eta", r.eta}, {"probe", r.probe}, {"runup", r.runup}, {"runup_settled", r.runup_settled}, {"x_max", r.x_max}, {"energy_t", r.energy_t},
           {"energy", r.energy}, {"wall_work", r.wall_work},
           {"wall_exchange", r.wall_exchange}, {"max_density_deviation", r.max_density_deviation},
           {"particles_outside_tank", r.particles_outside_tank}};
@@ -51,7 +51,7 @@ bool read_cache_entry(const std::string& file, const std::string& scene, CaseRes
   if (!in) return false;
   try {
     const auto j = nlohmann::json::parse(in);
-    if (j.at("format") != 3 || j.at("scene") != scene) return false;
+    if (j.at("format") != 4 || j.at("scene") != scene) return false;
     auto& h = r.run.health;
     const auto& jh = j.at("health");
     h.ok = jh.at("ok"); h.quantity = jh.at("quantity"); h.detail = jh.at("detail"); h.step = jh.at("step");
@@ -69,6 +69,8 @@ bool read_cache_entry(const std::string& file, const std::string& scene, CaseRes
     r.t = j.at("t").get<std::vector<double>>();
     r.eta = j.at("eta").get<std::vector<std::vector<double>>>();
     r.probe = j.at("probe").get<std::vector<std::vector<double>>>();
+    r.runup = j.at("runup").get<std::vector<std::vector<double>>>();
+    r.runup_settled = j.at("runup_settled").get<std::vector<double>>();
     r.x_max = j.at("x_max").get<std::vector<double>>();
     r.energy_t = j.at("energy_t").get<std::vector<double>>();
     r.energy = j.at("energy").get<std::vector<double>>();
@@ -93,6 +95,8 @@ CaseResult case_result_of(const io::RunWriter& w, const flume::Flume& fl, const 
   r.t = w.gauge_t;
   r.eta = w.gauge_eta;
   r.x_max = w.fluid_front_x;
+  r.runup = w.runup_m;
+  r.runup_settled = fl.runup_zeros();
   // probes.csv's rows: t, then u, v, p of each probe; the sweep keeps one series a reading.
   const std::size_t readings = 3 * fl.spec().probes.size();
   if (readings > 0) {

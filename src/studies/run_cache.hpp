@@ -18,7 +18,7 @@ namespace studies {
 std::string cache_key_of(const std::string& canonical_scene);
 std::string cache_file_of(const std::string& run_cache, const std::string& canonical_scene);
 
-// The entry (format 3) of a finished run (ok or unstable) of the scene.
+// The entry (format 4: with the run-up series) of a finished run (ok or unstable) of the scene.
 nlohmann::json cache_entry_json(const CaseResult& r, const std::string& canonical_scene);
 // Reads an entry into r (records, health, cost; not r.c or r.spec): false when there is none,
 // or it is unreadable, of another format or of another scene.

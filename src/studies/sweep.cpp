@@ -49,6 +49,9 @@ struct Recorder : flume::RunObserver {
     const auto p = f.probe_readings();
     r->probe.resize(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) r->probe[k].push_back(p[k]);
+    const auto R = f.runup_heights();
+    r->runup.resize(R.size());
+    for (std::size_t k = 0; k < R.size(); ++k) r->runup[k].push_back(R[k]);
     const auto& fl = f.solver().fluid();
     r->x_max.push_back(fl.size() ? *std::max_element(fl.x.begin(), fl.x.end()) : 0.0);
   }
@@ -168,6 +171,7 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
       --running;
       r.particles = fl.fluid_count() + fl.wall_count();
       r.max_density_deviation = fl.solver().max_density_deviation_seen();
+      r.runup_settled = fl.runup_zeros();
       r.particles_outside_tank = fl.fluid_outside_tank();
       r.particle_steps = static_cast<double>(r.particles) * (r.run.steps + r.run.settle_steps);
       if (!cache_file[k].empty()) {

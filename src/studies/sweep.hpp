@@ -27,6 +27,8 @@ struct CaseResult {
   std::vector<double> t;                 // gauge times
   std::vector<std::vector<double>> eta;  // per gauge
   std::vector<std::vector<double>> probe;  // per probe reading (u, v, p of each probe), at the gauge times
+  std::vector<std::vector<double>> runup;  // per run-up gauge, above its zero, at the gauge times [m]
+  std::vector<double> runup_settled;       // per run-up gauge, its reading on the settled water above the still level [m]
   std::vector<double> x_max;             // the fluid's largest x at the gauge times (a dam break's front) [m]
   std::vector<double> energy_t, energy;  // total energy (kinetic + potential + elastic) at the energy times [J/m]
   std::vector<double> wall_work;         // the paddle's work on the water since t = 0, at the same times [J/m]

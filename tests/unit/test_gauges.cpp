@@ -85,3 +85,44 @@ BOOST_AUTO_TEST_CASE(a_runup_gauge_reads_the_waterline_on_a_slope_and_a_wall) {
     BOOST_TEST(std::abs(wall.height_m - (level - still)) <= 1e-9);
   }
 }
+
+BOOST_AUTO_TEST_CASE(runup_gauges_read_from_their_zero) {
+  // A still tank with a 1:4 beach and three run-up gauges on the same line, zeroed "settled",
+  // "still" and "none": once the flume is zeroed the first reads 0, the second the reading on the
+  // water above the still level (the shoreline at rest), the third that plus the depth; a line
+  // above the water is dry at rest, so its settled zero is 0 and it reads the line's foot.
+  const std::string gauges = R"(
+[[runup]]
+name = "settled"
+line_m = [[1.2, 0.0], [1.96, 0.19]]
+[[runup]]
+name = "still"
+line_m = [[1.2, 0.0], [1.96, 0.19]]
+zero = "still"
+[[runup]]
+name = "none"
+line_m = [[1.2, 0.0], [1.96, 0.19]]
+zero = "none"
+[[runup]]
+name = "dry"
+line_m = [[1.8, 0.15], [1.96, 0.19]]
+)";
+  flume::Flume fl(io::parse_scene("[scene]\nname = \"beach\"\nduration_s = 1.0\nsettle_s = 0\n[fluid]\ndepth_m = 0.1\n"
+                                  "[resolution]\nparticles_per_depth = 10\n[tank]\nlength_m = 2.0\nwall_height_m = 0.25\n"
+                                  "[[obstacle]]\nname = \"beach\"\npolygon_m = [[1.2, -0.02], [1.99, -0.02], [1.99, 0.1975], [1.2, 0.0]]\n" +
+                                      gauges,
+                                  "beach.toml"));
+  fl.zero_gauges();
+  const auto& zeros = fl.runup_zeros();
+  BOOST_REQUIRE(zeros.size() == 4u);
+  const double dx = fl.spacing();
+  BOOST_TEST_MESSAGE("the shoreline at rest reads " << zeros[0] / dx << " dx above the still level");
+  BOOST_TEST(std::abs(zeros[0]) <= dx);  // the still level, to within the lattice's own spacing
+  BOOST_TEST(zeros[1] == zeros[0]);
+  BOOST_TEST(zeros[3] == 0.0);           // dry at rest
+  const auto R = fl.runup_heights();
+  BOOST_TEST(R[0] == 0.0);
+  BOOST_TEST(R[1] == zeros[0]);
+  BOOST_TEST(std::abs(R[2] - (zeros[0] + 0.1)) <= 1e-15);
+  BOOST_TEST(R[3] == 0.15 - 0.1);        // dry: the line's foot above the still level
+}

@@ -46,6 +46,9 @@ x = 0.7
 name = "p"
 x_m = 0.7
 y_m = 0.1
+[[runup]]
+name = "far_wall"
+line_m = [[1.5, 0.05], [1.5, 0.28]]
 [output]
 frame_interval_s = 0
 )";
@@ -143,6 +146,9 @@ BOOST_AUTO_TEST_CASE(run_record_is_the_sweeps_entry_also_when_resumed) {
   const auto swept = studies::run_sweep(d.base(), {{"five", {}}}, opt);
   BOOST_REQUIRE(swept.at(0).run.health.ok);
   BOOST_REQUIRE(swept.at(0).probe.size() == 3u);  // u, v, p of the probe
+  BOOST_REQUIRE(swept.at(0).runup.size() == 1u);   // the run-up gauge's series and its settled zero
+  BOOST_REQUIRE(swept.at(0).runup.front().size() == swept.at(0).t.size());
+  BOOST_REQUIRE(swept.at(0).runup_settled.size() == 1u);
   const std::string scene = io::canonical_scene(d.base(), {"output.frame_interval_s=0"});
   const std::string entry = studies::cache_file_of(d.cache(), scene);
   BOOST_REQUIRE(fs::exists(entry));

@@ -21,6 +21,7 @@
 
 #include "flume/flume.hpp"
 #include "io/scene.hpp"
+#include "waves/solitary.hpp"
 
 namespace {
 const std::string good =
@@ -69,6 +70,9 @@ const Case cases[] = {
     {"run-up line running down", 16, "x = \"0.5L\"\n[[runup]]\nline_m = [[1.0, 0.4], [2.0, 0.1]]", 18, "runup[0].line_m"},
     {"run-up line outside the tank", 16, "x = \"0.5L\"\n[[runup]]\nline_m = [[1.0, 0.1], [9.0, 0.4]]", 18, "runup[0].line_m"},
     {"run-up without its line", 16, "x = \"0.5L\"\n[[runup]]\nname = \"beach\"", 17, "runup[0].line_m"},
+    {"run-up zero unknown", 16, "x = \"0.5L\"\n[[runup]]\nline_m = [[1.0, 0.1], [2.0, 0.4]]\nzero = \"bed\"", 19, "runup[0].zero"},
+    {"solitary with a period", 13, "signal = \"solitary\"\nheight_m = 0.05", 12, "wavemaker.period_s"},
+    {"solitary with a stroke", 12, "signal = \"solitary\"\nheight_m = 0.05", 14, "wavemaker.stroke_m"},
     {"unknown gauge zero", 16, "x = \"0.5L\"\nzero = \"sometimes\"", 17, "gauge[0].zero"},
     {"unknown effect", 18, "effects = [\"artificial_viscosity\", \"gravity\", \"lennard_jones_wall\", \"magic\"]", 18, "physics.effects"},
     {"parameters of an unlisted effect", 18, "effects = [\"gravity\", \"lennard_jones_wall\"]", 19, "physics.artificial_viscosity"},
@@ -184,6 +188,28 @@ BOOST_AUTO_TEST_CASE(set_overrides_are_checked_too) {
   BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.depth_m=-1"}), io::SceneError);
   BOOST_CHECK_THROW(io::parse_scene(good, "x.toml", {"fluid.colour=1"}), io::SceneError);
   BOOST_TEST(io::parse_scene(good, "x.toml", {"fluid.depth_m=0.6"}).depth_m == 0.6);
+}
+
+// A solitary signal: Goring's piston for the height, as `sphflume theory solitary` writes it.
+BOOST_AUTO_TEST_CASE(solitary_wavemaker) {
+  const std::string text =
+      replace_line(replace_line(replace_line(good, 12, "signal = \"solitary\"\nheight_m = 0.05"), 14, ""), 17, "x = 1.5");
+  const auto s = io::parse_scene(text, "s.toml");
+  const auto& w = s.wavemaker;
+  BOOST_TEST((w.signal == flume::WavemakerSpec::Signal::Solitary));
+  const auto goring = waves::goring_piston(waves::SolitaryWave{0.5, 0.05}, 0.002);
+  BOOST_TEST(w.trajectory_t == goring.t_s);
+  BOOST_TEST(w.trajectory_x == goring.x_m);
+  BOOST_TEST(w.trajectory_csv.empty());
+  BOOST_TEST(w.stroke_m == goring.x_m.back());
+  // A solitary wave higher than the model allows (0.6 d) is refused at its height.
+  try {
+    io::parse_scene(replace_line(text, 13, "height_m = 0.35"), "s.toml");
+    BOOST_ERROR("H/d = 0.7 was accepted");
+  } catch (const io::SceneError& e) {
+    BOOST_TEST(e.key == "wavemaker.height_m");
+    BOOST_TEST(e.line == 13);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(multisine_wavemaker) {

@@ -84,11 +84,11 @@ void check_cost(const Context& c, const flume::FlumeSpec& s) {
   if (s.sound_speed_mps) why += " (physics.sound_speed_mps)";
   else if (paddle > std::sqrt(s.g_mps2() * s.depth_m))
     why += " from the paddle's fastest motion, " + brief(paddle) + " m/s" +
-           (s.wavemaker.trajectory_t.empty() ? "" : " (in wavemaker.trajectory_csv: a near-jump between two samples?)");
+           (s.wavemaker.trajectory_csv.empty() ? "" : " (in wavemaker.trajectory_csv: a near-jump between two samples?)");
   // The line to change: the record that sets c0, or the duration.
   const bool record = !s.sound_speed_mps && !s.wavemaker.trajectory_t.empty() && paddle > std::sqrt(s.g_mps2() * s.depth_m);
   // 5e6 particle-steps/s: the solver on 2 cores (docs/performance.md, measured 2026-12-14).
-  throw SceneError(c.file, record ? c.trajectory_line : c.duration_line, record ? "wavemaker.trajectory_csv" : "scene.duration_s",
+  throw SceneError(c.file, record ? c.trajectory_line : c.duration_line, record ? (s.wavemaker.trajectory_csv.empty() ? "wavemaker.height_m" : "wavemaker.trajectory_csv") : "scene.duration_s",
                    "this run would cost about " + brief(cost) + " particle-steps (" + brief(e.particles) + " particles x " +
                        brief(e.steps) + " steps of dt = " + brief(e.time_step_s) + " s; " + why + "), about " +
                        brief(cost / 5e6 / 3600) + " hours at 5e6 particle-steps/s, above scene.max_particle_steps = " +

@@ -149,7 +149,7 @@ void read_tank(Context& c, flume::FlumeSpec& s) {
   }
   if (const double travel = s.paddle_travel_m(); travel > 0.25 * s.length_m) {
     const auto& w = s.wavemaker;
-    if (!w.trajectory_x.empty()) {
+    if (!w.trajectory_csv.empty()) {
       // Name the sample: the record's row and time (before the scene's offset).
       std::size_t k = 0;
       for (std::size_t j = 0; j < w.trajectory_x.size(); ++j)
@@ -161,7 +161,9 @@ void read_tank(Context& c, flume::FlumeSpec& s) {
                            "): more than a quarter of the tank length from x = 0 (the paddle's travel is limited to " +
                            shown(0.25 * s.length_m) + " m)");
     }
-    throw SceneError(file, c.wavemaker_line, "wavemaker.stroke_m", "the paddle travel (" + std::to_string(travel) +
+    const bool solitary = w.signal == flume::WavemakerSpec::Signal::Solitary;
+    throw SceneError(file, solitary ? c.trajectory_line : c.wavemaker_line, solitary ? "wavemaker.height_m" : "wavemaker.stroke_m",
+                     "the paddle travel (" + std::to_string(travel) +
                      " m) exceeds a quarter of the tank length");
   }
   c.tank_line = tank.line();
@@ -321,6 +323,8 @@ void read_gauges_and_probes(Context& c, flume::FlumeSpec& s) {
         r.fail("line_m", "point (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ") m lies outside the tank (x in [0, " +
                              std::to_string(s.length_m) + "], y up to the walls' " + std::to_string(s.wall_height_m) + ")");
     u.band_dx = r.number("band_dx", u.band_dx, 0, 10, true);
+    const std::string zero = r.string("zero", "settled", {"settled", "still", "none"});
+    u.zero = zero == "still" ? flume::GaugeSpec::Zero::Still : zero == "none" ? flume::GaugeSpec::Zero::None : flume::GaugeSpec::Zero::Settled;
     s.runups.push_back(u);
   });
   read_list("probe", [&](Reader& r, int idx) {

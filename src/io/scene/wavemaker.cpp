@@ -7,6 +7,7 @@
 
 #include "io/scene/reader.hpp"
 #include "flume/piston.hpp"
+#include "waves/solitary.hpp"
 #include "waves/wavemaker.hpp"
 
 namespace io::scene {
@@ -186,7 +187,29 @@ void read_wavemaker(Context& c, flume::FlumeSpec& s) {
           for (double& x : w.trajectory_x) x += shift;
         }
         w.period_s = wm.number("period_s", 0.0, 0, 1e4);  // optional: for "L" gauges and reporting
-      } else if (wm.string("signal", "regular", {"regular", "multisine"}) == "multisine") {
+      } else if (const std::string signal = wm.string("signal", "regular", {"regular", "multisine", "solitary"});
+                 signal == "solitary") {
+        // Goring's (1978) piston for a solitary wave of height_m on the still depth
+        // (waves::goring_piston, standard gravity as every wavemaker signal), sampled every 2 ms
+        // and followed by the cubic spline, as a record of it would be (`sphflume theory
+        // solitary --trajectory` writes the same samples).
+        w.signal = flume::WavemakerSpec::Signal::Solitary;
+        for (const char* k : {"period_s", "stroke_m", "ramp_periods", "order", "repeat_s", "min_frequency_hz",
+                              "max_frequency_hz", "ramp_s", "time_column", "position_column", "time_unit",
+                              "position_unit", "interpolation", "time_offset_s", "start_position_m"})
+          if (wt->contains(k)) wm.fail(k, "a solitary signal takes height_m only (the motion is Goring's for that height)");
+        w.height_m = wm.number("height_m", std::nullopt, 0, 0.6 * s.depth_m, true);
+        c.trajectory_line = wm.line_of_key("height_m");
+        waves::PistonTrajectory motion;
+        try {
+          motion = waves::goring_piston(waves::SolitaryWave{s.depth_m, *w.height_m}, 0.002);
+        } catch (const std::invalid_argument& e) {
+          wm.fail("height_m", e.what());
+        }
+        w.trajectory_t = motion.t_s;
+        w.trajectory_x = motion.x_m;
+        w.stroke_m = motion.x_m.back();
+      } else if (signal == "multisine") {
         // A periodic broadband signal (waves::piston_multisine); no single period.
         w.signal = flume::WavemakerSpec::Signal::Multisine;
         for (const char* k : {"period_s", "stroke_m", "ramp_periods", "order"})
