@@ -110,6 +110,7 @@ add_library(sphflume_core STATIC
   src/flume/simulation.cpp
   src/flume/wave_heights.cpp
   src/flume/standing_wave.cpp
+  src/flume/calibration.cpp
   src/waves/dispersion.cpp
   src/waves/wavemaker.cpp
   src/waves/harmonics.cpp
@@ -219,6 +220,7 @@ sphflume_test(test_open_boundary_short regression-short tests/regression/test_op
 sphflume_test(test_validation_short regression-short tests/regression/test_validation_short.cpp)
 sphflume_test(test_breakwater_short regression-short tests/regression/test_breakwater_short.cpp)
 sphflume_test(test_second_order_short regression-short tests/regression/test_second_order_short.cpp)
+sphflume_test(test_calibration_short regression-short tests/regression/test_calibration_short.cpp)
 sphflume_test(test_solitary_short regression-short tests/regression/test_solitary_short.cpp)
 sphflume_test(test_reference_flume regression-short tests/regression/test_reference_flume.cpp)
 sphflume_test(test_restart stability tests/stability/test_restart.cpp)

@@ -89,7 +89,8 @@ bench: build
 # into $(OUT)/previews/ (PDF for the report, PNG to look at).
 PREVIEWS = wave-decay:studies/wave-decay/base.toml validation-case1:studies/validation/case1.toml \
            validation-case2:studies/validation/case2.toml breakwater:studies/breakwater/base.toml \
-           dambreak:studies/stability/dambreak_front.toml steps-and-corners:studies/stability/steps_and_corners.toml
+           dambreak:studies/stability/dambreak_front.toml steps-and-corners:studies/stability/steps_and_corners.toml \
+           runup-beach:studies/runup/beach_1_2.75.toml
 OPEN_BOUNDARY = --set 'absorber.start_m=26.67' --set 'absorber.length_m=9.73' --set 'absorber.spacing=3'
 previews: build
 	@mkdir -p $(OUT)/previews

@@ -15,6 +15,7 @@
 #include "cli/load_flume.hpp"
 #include "cli/run_files.hpp"
 #include "cli/threads.hpp"
+#include "flume/calibration.hpp"
 #include "flume/simulation.hpp"
 #include "flume/wave_heights.hpp"
 #include "io/checkpoint.hpp"
@@ -201,6 +202,20 @@ Action add_run_command(CLI::App& app) {
       return exit_ok;
     }
     const int threads = usable_threads(args->threads);
+    // A calibrated paddle (flume/calibration.hpp): its short runs come first, and the flume is
+    // built again with the stroke they found (a resumed run finds the same stroke again).
+    std::optional<flume::Calibration> calibration;
+    if (spec.wavemaker.target) {
+      std::cerr << "sphflume: calibrating the stroke for H = " << spec.wavemaker.target->height_m << " m at gauge "
+                << spec.wavemaker.target->gauge << "\n";
+      calibration = flume::calibrate_stroke(spec, [](const std::string& line) { std::cerr << "sphflume: " << line << "\n"; });
+      if (!calibration->failure.empty()) {
+        std::cerr << "sphflume: the calibration failed: " << calibration->failure << "\n";
+        return exit_unstable;
+      }
+      spec = flume::with_calibrated_stroke(spec, *calibration);
+      fl = std::make_unique<flume::Flume>(spec);
+    }
     std::filesystem::create_directories(args->out);
     io::RunWriter writer(args->out, *fl, isatty(STDERR_FILENO));
     writer.set_checkpoint_header(io::header_of(
@@ -245,6 +260,19 @@ Action add_run_command(CLI::App& app) {
                                  {"height_at_1L_over_biesel", d.H1_over_biesel},
                                  {"celerity_error_percent", d.celerity_error_percent},
                                  {"gauges", d.x.size()}};
+    }
+    if (calibration) {
+      const auto& target = *spec.wavemaker.target;
+      nlohmann::json runs = nlohmann::json::array();
+      for (const auto& r : calibration->runs)
+        runs.push_back({{"stroke_m", r.stroke_m}, {"height_m", r.height_m}, {"wall_time_s", r.wall_time_s}});
+      nlohmann::json c = {{"gauge", target.gauge}, {"target_height_m", target.height_m}, {"runs", runs},
+                          {"stroke_m", calibration->stroke_m}, {"converged", calibration->converged},
+                          {"tolerance", flume::calibration_tolerance}};
+      // What this run reached at the gauge over its own steady window.
+      if (const auto h = flume::steady_wave_height(spec, target.gauge_index, writer.gauge_t, writer.gauge_eta[target.gauge_index]))
+        c["achieved_height_m"] = h->height_m, c["achieved_over_target"] = h->height_m / target.height_m;
+      summary["wavemaker"]["calibration"] = c;
     }
     if (!spec.runups.empty()) summary["runup"] = io::runup_json(*fl, writer.gauge_t, writer.runup_m);
     if (spec.initial_wave.type == flume::InitialWaveSpec::Type::Standing && result.health.ok && !result.interrupted)

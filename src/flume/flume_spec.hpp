@@ -73,6 +73,11 @@ struct WavemakerSpec {
   // Between samples: a natural cubic spline (position, velocity and acceleration continuous;
   // the default) or straight lines (the velocity jumps at every sample, the acceleration is 0).
   enum class Interpolation { Cubic, Linear } trajectory_interpolation = Interpolation::Cubic;
+  // Calibration (regular signals): the stroke is found by short runs of the scene so that the
+  // steady height at the gauge is height_m (flume/calibration.hpp); stroke_m, if given, is the
+  // first guess, else Biesel's stroke for that height.
+  struct Target { std::string gauge; std::size_t gauge_index = 0; double height_m = 0; };
+  std::optional<Target> target;
   double trajectory_time_offset_s = 0;            // as given (summary.json)
   std::optional<double> trajectory_start_position_m;  // as given; without it the record's own position at t = 0
 };

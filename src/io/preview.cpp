@@ -177,6 +177,14 @@ PreviewFacts draw_preview(const flume::Flume& fl, const std::string& file) {
           << " nohead dt 2 lw 1.2 lc rgb '#d04010' front\n";
       ann << "set label '" << gauge_label(g) << "' at " << g.x_m << "," << top << " rotate by 90 left offset 0,0.3 font ',8' tc rgb '#d04010' front\n";
     }
+    // Run-up gauges: their line along the slope or wall, solid, labelled at its top.
+    for (const auto& r : spec.runups)
+      if (in(r.from.x) || in(r.to.x)) {
+        ann << "set arrow from " << r.from.x << "," << r.from.y << " to " << r.to.x << "," << r.to.y
+            << " nohead lw 2.5 lc rgb '#d04010' front\n";
+        ann << "set label 'run-up " << r.name << "' at " << 0.5 * (r.from.x + r.to.x) << "," << 0.5 * (r.from.y + r.to.y)
+            << " right offset -0.8,0.9 font ',8' tc rgb '#d04010' front\n";
+      }
     for (const auto& p : spec.probes)
       if (in(p.x_m))
         ann << "set label '" << p.name << "' at " << p.x_m << "," << p.y_m

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "flume/calibration.hpp"
 #include "io/checkpoint.hpp"
 
 namespace studies {
@@ -43,7 +44,8 @@ nlohmann::json cache_entry_json(const CaseResult& r, const std::string& scene) {
           {"t", r.t}, {"eta", r.eta}, {"probe", r.probe}, {"runup", r.runup}, {"runup_settled", r.runup_settled}, {"x_max", r.x_max}, {"energy_t", r.energy_t},
           {"energy", r.energy}, {"wall_work", r.wall_work},
           {"wall_exchange", r.wall_exchange}, {"max_density_deviation", r.max_density_deviation},
-          {"particles_outside_tank", r.particles_outside_tank}};
+          {"particles_outside_tank", r.particles_outside_tank},
+          {"stroke_m", r.spec.wavemaker.stroke_m}};  // as run: a calibrated paddle's (flume/calibration.hpp)
 }
 
 bool read_cache_entry(const std::string& file, const std::string& scene, CaseResult& r) {
@@ -78,6 +80,8 @@ bool read_cache_entry(const std::string& file, const std::string& scene, CaseRes
     r.wall_exchange = j.at("wall_exchange").get<std::vector<double>>();
     r.max_density_deviation = j.at("max_density_deviation");
     r.particles_outside_tank = j.at("particles_outside_tank");
+    if (r.spec.wavemaker.target)
+      r.spec = flume::with_calibrated_stroke(r.spec, flume::Calibration{{}, j.at("stroke_m").get<double>(), true, ""});
     return true;
   } catch (const std::exception&) {
     return false;  // a damaged entry is run again and overwritten

@@ -20,7 +20,7 @@ std::string cache_file_of(const std::string& run_cache, const std::string& canon
 
 // The entry (format 4: with the run-up series) of a finished run (ok or unstable) of the scene.
 nlohmann::json cache_entry_json(const CaseResult& r, const std::string& canonical_scene);
-// Reads an entry into r (records, health, cost; not r.c or r.spec): false when there is none,
+// Reads an entry into r (records, health, cost; of r.spec only a calibrated paddle's stroke as run; not r.c): false when there is none,
 // or it is unreadable, of another format or of another scene.
 bool read_cache_entry(const std::string& file, const std::string& canonical_scene, CaseResult& r);
 // Written whole under a temporary name and renamed (io::write_text_atomically); throws io::WriteError.

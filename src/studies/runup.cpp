@@ -148,6 +148,8 @@ void run(const StudyContext& ctx, StudyOutput& out) {
                    "beach & $H/d$ & per depth & arriving $H/d$ & $R$ [mm] & law [mm] & vs arriving [\\%] & vs target [\\%] & "
                    "resolution [mm] & wall [s]\\\\\\midrule\n"
                 << table.str() << "\\bottomrule\\end{tabular}\n\\caption{Run-up against Synolakis's law.}\\end{table}\n";
+  out.preview("runup-beach", "The 1:2.75 beach as built (studies/runup/beach\\_1\\_2.75.toml): the run-up gauge's line along its face, "
+                             "the offshore gauge 2~m before the toe.");
   out.figure({"runup_law", 1000, 650, "", {}, {law}, "Largest run-up against Synolakis's law, by the height the wave arrives with."});
   out.figure({"runup_time", 1000, 500, "", {}, {time}, "Run-up in time over the law's value for each run."});
 }

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "flume/calibration.hpp"
 #include "flume/flume.hpp"
 #include "io/checkpoint.hpp"
 #include "io/outputs.hpp"
@@ -165,8 +166,14 @@ std::vector<CaseResult> run_sweep(const std::string& base, const std::vector<Cas
       const std::size_t k = order[q];
       ++running;
       CaseResult& r = out[k];
-      flume::Flume fl(r.spec);
       Recorder rec(&r, k, &on_frame, &running, cores);
+      if (r.spec.wavemaker.target) {
+        // A calibrated paddle (flume/calibration.hpp): its short runs first, on this run's cores.
+        const flume::Calibration cal = flume::calibrate_stroke(r.spec);
+        if (cal.failure.empty()) r.spec = flume::with_calibrated_stroke(r.spec, cal);
+        else std::fprintf(stderr, "  warning: %s: %s; run with the scene's stroke\n", r.c.label.c_str(), cal.failure.c_str());
+      }
+      flume::Flume fl(r.spec);
       r.run = flume::run(fl, flume::schedule_of(r.spec), rec);
       --running;
       r.particles = fl.fluid_count() + fl.wall_count();

@@ -28,6 +28,7 @@ flume::FlumeSpec parse_scene(const std::string& text, const std::string& file,
   scene::read_initial_wave(c, s);
   scene::read_obstacles(c, s);
   scene::read_gauges_and_probes(c, s);
+  scene::resolve_wavemaker_target(c, s);
   scene::read_physics(c, s);
   scene::read_output(c, s);
   top.finish();

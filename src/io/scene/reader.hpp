@@ -169,7 +169,8 @@ struct Context {
   const std::string& file;
   Reader& top;
   std::optional<waves::LinearWave> wave;  // the regular wave, once [wavemaker] is read
-  long wavemaker_line = 0, column_line = 0, resolution_line = 0, duration_line = 0, trajectory_line = 0, tank_line = 0;
+  long wavemaker_line = 0, column_line = 0, resolution_line = 0, duration_line = 0, trajectory_line = 0, tank_line = 0,
+       target_line = 0;
   SceneFiles* files = nullptr;  // the other files read, and copies to read them from (scene.hpp)
   double max_particle_steps = 1e11;  // scene.max_particle_steps: the cost a scene may have (cost.cpp)
   // A required section: its reader, or an error naming the section.
@@ -196,6 +197,8 @@ void read_absorber(Context& c, flume::FlumeSpec& s);
 void read_initial_wave(Context& c, flume::FlumeSpec& s);
 void read_obstacles(Context& c, flume::FlumeSpec& s);
 void read_gauges_and_probes(Context& c, flume::FlumeSpec& s);
+// wavemaker.cpp: the calibration's gauge, once the gauges are read.
+void resolve_wavemaker_target(Context& c, flume::FlumeSpec& s);
 void read_output(Context& c, flume::FlumeSpec& s);
 // wavemaker.cpp
 void read_wavemaker(Context& c, flume::FlumeSpec& s);

@@ -148,7 +148,7 @@ void read_wavemaker(Context& c, flume::FlumeSpec& s) {
         std::string csv = wm.string("trajectory_csv", std::nullopt);
         namespace fs = std::filesystem;
         if (fs::path(csv).is_relative()) csv = (fs::path(file).parent_path() / csv).string();
-        for (const char* k : {"stroke_m", "height_m", "ramp_periods", "order", "signal"})
+        for (const char* k : {"stroke_m", "height_m", "ramp_periods", "order", "signal", "target"})
           if (wt->contains(k)) wm.fail(k, "cannot be combined with trajectory_csv");
         c.trajectory_line = wm.line_of_key("trajectory_csv");
         Columns cols;
@@ -196,7 +196,7 @@ void read_wavemaker(Context& c, flume::FlumeSpec& s) {
         w.signal = flume::WavemakerSpec::Signal::Solitary;
         for (const char* k : {"period_s", "stroke_m", "ramp_periods", "order", "repeat_s", "min_frequency_hz",
                               "max_frequency_hz", "ramp_s", "time_column", "position_column", "time_unit",
-                              "position_unit", "interpolation", "time_offset_s", "start_position_m"})
+                              "position_unit", "interpolation", "time_offset_s", "start_position_m", "target"})
           if (wt->contains(k)) wm.fail(k, "a solitary signal takes height_m only (the motion is Goring's for that height)");
         w.height_m = wm.number("height_m", std::nullopt, 0, 0.6 * s.depth_m, true);
         c.trajectory_line = wm.line_of_key("height_m");
@@ -212,7 +212,7 @@ void read_wavemaker(Context& c, flume::FlumeSpec& s) {
       } else if (signal == "multisine") {
         // A periodic broadband signal (waves::piston_multisine); no single period.
         w.signal = flume::WavemakerSpec::Signal::Multisine;
-        for (const char* k : {"period_s", "stroke_m", "ramp_periods", "order"})
+        for (const char* k : {"period_s", "stroke_m", "ramp_periods", "order", "target"})
           if (wt->contains(k)) wm.fail(k, "a multisine signal takes repeat_s, min_frequency_hz, max_frequency_hz, height_m and ramp_s");
         w.repeat_s = wm.number("repeat_s", std::nullopt, 0, 1e4, true);
         const double f_min = wm.number("min_frequency_hz", std::nullopt, 0, 100, true);
@@ -232,7 +232,17 @@ void read_wavemaker(Context& c, flume::FlumeSpec& s) {
         w.ramp_s = wm.number("ramp_s", 2.0 / f_min, 0, 1e4);
       } else {
         w.period_s = wm.number("period_s", std::nullopt, 0, 1e4, true);
-        const bool has_stroke = wm.has("stroke_m"), has_height = wm.has("height_m");
+        bool has_stroke = wm.has("stroke_m"), has_height = wm.has("height_m");
+        if (const toml::table* tt = wm.table("target")) {
+          // A height to reach at a gauge (resolved once the gauges are read: resolve_wavemaker_target).
+          Reader tr = sub(wm, "target", *tt);
+          c.target_line = tr.line();
+          if (has_height) wm.fail("height_m", "cannot be combined with target (the target's height_m is the height to reach)");
+          w.target = flume::WavemakerSpec::Target{tr.string("gauge", std::nullopt), 0,
+                                                  tr.number("height_m", std::nullopt, 0, s.depth_m, true)};
+          tr.finish();
+          if (!has_stroke) w.height_m = w.target->height_m, has_height = true;  // the first guess: Biesel's stroke for it
+        }
         if (has_stroke == has_height)
           throw SceneError(file, wm.line(), "wavemaker", "give exactly one of stroke_m and height_m");
         w.ramp_periods = wm.number("ramp_periods", 2.0, 0, 1e3);
@@ -256,6 +266,24 @@ void read_wavemaker(Context& c, flume::FlumeSpec& s) {
     }
     wm.finish();
   }
+}
+
+void resolve_wavemaker_target(Context& c, flume::FlumeSpec& s) {
+  auto& w = s.wavemaker;
+  if (!w.target) return;
+  const std::string key = "wavemaker.target.gauge";
+  const auto it = std::find_if(s.gauges.begin(), s.gauges.end(), [&](const flume::GaugeSpec& g) { return g.name == w.target->gauge; });
+  if (it == s.gauges.end()) throw SceneError(c.file, c.target_line, key, "no [[gauge]] is named \"" + w.target->gauge + "\"");
+  w.target->gauge_index = static_cast<std::size_t>(it - s.gauges.begin());
+  // The calibration reads the gauge's steady window (flume::steady_wave_height): it must hold a
+  // whole period before the wave reflected by the far wall comes back.
+  const auto lw = waves::dispersion(s.depth_m, w.period_s);
+  const double from = it->x_m / lw.group_celerity_mps + (w.ramp_periods + 1) * w.period_s;
+  const double reflected = (2 * s.length_m - it->x_m) / lw.group_celerity_mps;
+  if (reflected - from < w.period_s)
+    throw SceneError(c.file, c.target_line, key, "gauge \"" + w.target->gauge + "\" at x = " + shown(it->x_m) +
+                                                     " m has no steady period before the far wall's reflection comes back (" +
+                                                     shown(from) + " s to " + shown(reflected) + " s): choose a gauge nearer the paddle");
 }
 
 }  // namespace io::scene
