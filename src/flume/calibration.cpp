@@ -6,7 +6,6 @@
 
 #include "flume/simulation.hpp"
 #include "flume/wave_heights.hpp"
-#include "waves/dispersion.hpp"
 #include "waves/wavemaker.hpp"
 
 namespace flume {
@@ -37,10 +36,8 @@ Calibration calibrate_stroke(const FlumeSpec& spec, const std::function<void(con
   Calibration cal;
   cal.stroke_m = spec.wavemaker.stroke_m;
   // The run's length: the steady window's start plus three periods, or the reflection's return.
-  const auto lw = waves::dispersion(spec.depth_m, spec.wavemaker.period_s, spec.g_mps2());
-  const double T = spec.wavemaker.period_s, x = spec.gauges[target.gauge_index].x_m;
-  const double from = x / lw.group_celerity_mps + (spec.wavemaker.ramp_periods + 1) * T;
-  const double reflected = (2 * spec.length_m - x) / lw.group_celerity_mps;
+  const auto [from, reflected] = steady_window(spec, target.gauge_index);
+  const double T = spec.wavemaker.period_s;
   FlumeSpec short_run = spec;
   short_run.duration_s = std::min(from + 3 * T, reflected) + 1e-6;
   short_run.output.frame_interval_s = 0;

@@ -64,6 +64,7 @@ class Flume {
  private:
   long count_outside(bool with_obstacles) const;
   RunupSample runup_sample(const RunupSpec& r) const;  // above the still-water level
+  double zero_offset(GaugeSpec::Zero zero, const std::vector<double>& settled, std::size_t k) const;
   FlumeSpec spec_;
   std::unique_ptr<PistonMotion> piston_;
   std::vector<std::vector<Point>> solid_lines_;  // obstacles' first wall-particle polygons

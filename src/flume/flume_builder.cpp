@@ -323,14 +323,18 @@ std::vector<double> Flume::gauge_elevations() const {
   return out;
 }
 
-double Flume::gauge_offset(std::size_t k) const {
-  switch (spec_.gauges[k].zero) {
+// What a reading subtracts from its height above the still level, by its zero: its settled
+// reading (if taken), 0 or -depth. Surface and run-up gauges alike.
+double Flume::zero_offset(GaugeSpec::Zero zero, const std::vector<double>& settled, std::size_t k) const {
+  switch (zero) {
     case GaugeSpec::Zero::Still: return 0.0;
     case GaugeSpec::Zero::None: return -still_level();
     case GaugeSpec::Zero::Settled: break;
   }
-  return k < gauge_zero_.size() ? gauge_zero_[k] : 0.0;
+  return k < settled.size() ? settled[k] : 0.0;
 }
+
+double Flume::gauge_offset(std::size_t k) const { return zero_offset(spec_.gauges[k].zero, gauge_zero_, k); }
 
 void Flume::start_initial_wave() {
   const InitialWaveSpec& w = spec_.initial_wave;
@@ -373,14 +377,7 @@ RunupSample Flume::runup_sample(const RunupSpec& r) const {
                still_level());
 }
 
-double Flume::runup_offset(std::size_t k) const {
-  switch (spec_.runups[k].zero) {
-    case GaugeSpec::Zero::Still: return 0.0;
-    case GaugeSpec::Zero::None: return -still_level();
-    case GaugeSpec::Zero::Settled: break;
-  }
-  return k < runup_zero_.size() ? runup_zero_[k] : 0.0;
-}
+double Flume::runup_offset(std::size_t k) const { return zero_offset(spec_.runups[k].zero, runup_zero_, k); }
 
 std::vector<double> Flume::runup_heights() const {
   std::vector<double> out;

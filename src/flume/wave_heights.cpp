@@ -18,6 +18,13 @@ bool regular_piston_wave(const WavemakerSpec& wm) {
 }
 }  // namespace
 
+SteadyWindow steady_window(const FlumeSpec& spec, std::size_t k) {
+  const auto& wm = spec.wavemaker;
+  const double cg = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2()).group_celerity_mps;
+  const double x = spec.gauges.at(k).x_m;
+  return {x / cg + wm.ramp_periods * wm.period_s + wm.period_s, (2.0 * spec.length_m - x) / cg};
+}
+
 std::optional<SteadyWaveHeight> steady_wave_height(const FlumeSpec& spec, std::size_t k, const std::vector<double>& t,
                                                    const std::vector<double>& eta, std::string* reason) {
   const auto& wm = spec.wavemaker;
@@ -28,9 +35,8 @@ std::optional<SteadyWaveHeight> steady_wave_height(const FlumeSpec& spec, std::s
   if (!regular_piston_wave(wm)) return fail("not a regular piston wave");
   if (t.empty()) return fail("empty record");
   const auto w = waves::dispersion(spec.depth_m, wm.period_s, spec.g_mps2());
-  const double x = spec.gauges.at(k).x_m, T = wm.period_s, cg = w.group_celerity_mps;
-  const double from = x / cg + wm.ramp_periods * T + T;
-  const double reflected = (2.0 * spec.length_m - x) / cg;
+  const double x = spec.gauges.at(k).x_m, T = wm.period_s;
+  const auto [from, reflected] = steady_window(spec, k);
   const double to = std::min(t.back(), reflected);
   const int periods = static_cast<int>(std::floor((to - from) / T + 1e-9));
   if (periods < 1) return fail("no whole steady period before the record ends or the reflection arrives");

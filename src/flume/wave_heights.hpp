@@ -22,6 +22,11 @@ struct SteadyWaveHeight {
   double ratio;                // height / Biesel
 };
 
+// The steady window of a regular piston wave at gauge k: from one period after the ramped front
+// has passed (front at the group celerity) to when the far wall's reflection can arrive.
+struct SteadyWindow { double from_s, reflected_s; };
+SteadyWindow steady_window(const FlumeSpec& spec, std::size_t gauge);
+
 // Empty when the record holds no whole steady period at that gauge (reason says why).
 std::optional<SteadyWaveHeight> steady_wave_height(const FlumeSpec& spec, std::size_t gauge,
                                                    const std::vector<double>& t,

@@ -7,6 +7,7 @@
 
 #include "io/scene/reader.hpp"
 #include "flume/piston.hpp"
+#include "flume/wave_heights.hpp"
 #include "waves/solitary.hpp"
 #include "waves/wavemaker.hpp"
 
@@ -277,9 +278,7 @@ void resolve_wavemaker_target(Context& c, flume::FlumeSpec& s) {
   w.target->gauge_index = static_cast<std::size_t>(it - s.gauges.begin());
   // The calibration reads the gauge's steady window (flume::steady_wave_height): it must hold a
   // whole period before the wave reflected by the far wall comes back.
-  const auto lw = waves::dispersion(s.depth_m, w.period_s);
-  const double from = it->x_m / lw.group_celerity_mps + (w.ramp_periods + 1) * w.period_s;
-  const double reflected = (2 * s.length_m - it->x_m) / lw.group_celerity_mps;
+  const auto [from, reflected] = flume::steady_window(s, w.target->gauge_index);
   if (reflected - from < w.period_s)
     throw SceneError(c.file, c.target_line, key, "gauge \"" + w.target->gauge + "\" at x = " + shown(it->x_m) +
                                                      " m has no steady period before the far wall's reflection comes back (" +
