@@ -28,6 +28,7 @@ struct BenchArgs {
   std::vector<int> threads{1, 2};
   int repeats = 3;
   bool schemes = true;
+  bool effects = true;
   double seconds = 1.5;  // wall time per repetition, roughly
 };
 
@@ -40,6 +41,13 @@ struct Variant {
   std::string scene = {};
   std::vector<std::string> sets = {};
 };
+
+int write_json(const BenchArgs& a, const nlohmann::json& out) {
+  std::filesystem::create_directories(std::filesystem::path(a.json_out).parent_path());
+  io::write_text_atomically(a.json_out, out.dump(2) + "\n");
+  std::printf("\nwritten %s\n", a.json_out.c_str());
+  return exit_ok;
+}
 
 Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}, int repeats = 0) {
   std::vector<std::string> sets = variant.scene.empty() ? a.sets : variant.sets;
@@ -92,6 +100,7 @@ Action add_bench_command(CLI::App& app) {
   b->add_option("--scene", a->scene, "Scene to measure (default scenes/demo_thesis.toml, the thesis scheme)");
   b->add_option("--set", a->sets, "Override a value of --scene: section.key=value (repeatable)");
   b->add_flag("!--no-schemes", a->schemes, "Leave out the schemes side by side (thesis, modern, fourtakas, matched)");
+  b->add_flag("!--no-effects", a->effects, "Leave out the cost of each optional effect (throughput only)");
   b->add_option("--rows", a->rows, "Particles per depth to measure (default 10 32: about 5,000 and 50,000 water particles)");
   b->add_option("--threads", a->threads, "Thread counts (default 1 2)");
   b->add_option("--repeats", a->repeats, "Repetitions per figure; the best is kept")->check(CLI::Range(1, 100));
@@ -102,7 +111,8 @@ Action add_bench_command(CLI::App& app) {
     out["scene"] = a->scene;
     out["sets"] = a->sets;
     out["throughput"] = nlohmann::json::array();
-    std::printf("sphflume bench: %s (thesis scheme), best of %d x %.1f s\n\n", a->scene.c_str(), a->repeats, a->seconds);
+    std::printf("sphflume bench: %s%s, best of %d x %.1f s\n\n", a->scene.c_str(),
+                a->scene == BenchArgs{}.scene && a->sets.empty() ? " (the thesis scheme)" : "", a->repeats, a->seconds);
     std::printf("%10s %8s %16s %16s %14s %10s\n", "particles", "threads", "particle-steps/s", "pairs/s", "bytes/particle", "steps/s");
     for (int rows : a->rows)
       for (int th : a->threads) {
@@ -145,11 +155,12 @@ Action add_bench_command(CLI::App& app) {
           }
         }
     }
+    if (!a->effects) return write_json(*a, out);
     // Cost of each optional effect, at the first size and the largest thread count.
     const int rows = a->rows.front(), th = a->threads.back();
     struct Named { const char* name; Variant variant; };
     const std::vector<Named> variants{
-        {"thesis preset (baseline)", {{}}},
+        {"the scene as measured (baseline)", {{}}},
         {"without artificial_viscosity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::ArtificialViscosity>(); }}},
         {"with energy equation", {[](flume::FlumeSpec& s) { s.effects.set(sph::EnergyEquation{}); }}},
         {"without gravity", {[](flume::FlumeSpec& s) { s.effects.reset<sph::Gravity>(); }}},
@@ -171,21 +182,33 @@ Action add_bench_command(CLI::App& app) {
     out["effects"] = nlohmann::json::array();
     // Repetitions interleaved across the variants (A B C ... A B C ...), the best of each kept,
     // so a slow spell of the machine does not land on one variant alone.
+    // A variant the measured scene cannot take (an effect exclusive with one it lists, e.g.
+    // density diffusion beside delta-SPH) is reported as such, with the solver's reason.
     std::vector<double> best(variants.size(), 0.0);
+    std::vector<std::string> not_applicable(variants.size());
     for (int r = 0; r < a->repeats; ++r)
-      for (std::size_t k = 0; k < variants.size(); ++k)
-        best[k] = std::max(best[k], measure(*a, rows, th, variants[k].variant, 1).steps_per_s);
+      for (std::size_t k = 0; k < variants.size(); ++k) {
+        if (!not_applicable[k].empty()) continue;
+        try {
+          best[k] = std::max(best[k], measure(*a, rows, th, variants[k].variant, 1).steps_per_s);
+        } catch (const std::exception& e) {
+          if (k == 0) throw;  // the scene itself
+          not_applicable[k] = e.what();
+        }
+      }
     const double base = 1.0 / best[0];
     for (std::size_t k = 0; k < variants.size(); ++k) {
       const auto& v = variants[k];
+      if (!not_applicable[k].empty()) {
+        std::printf("  %-46s not applicable to this scene: %s\n", v.name, not_applicable[k].c_str());
+        out["effects"].push_back({{"variant", v.name}, {"not_applicable", not_applicable[k]}});
+        continue;
+      }
       const double t_step = 1.0 / best[k];
       std::printf("  %-46s %9.3f ms/step  %+6.1f %%\n", v.name, 1e3 * t_step, 100.0 * (t_step / base - 1.0));
       out["effects"].push_back({{"variant", v.name}, {"ms_per_step", 1e3 * t_step}, {"relative_cost", t_step / base - 1.0}});
     }
-    std::filesystem::create_directories(std::filesystem::path(a->json_out).parent_path());
-    io::write_text_atomically(a->json_out, out.dump(2) + "\n");
-    std::printf("\nwritten %s\n", a->json_out.c_str());
-    return exit_ok;
+    return write_json(*a, out);
   };
 }
 

@@ -4,6 +4,8 @@
 #define BOOST_TEST_MODULE claims
 #include <boost/test/unit_test.hpp>
 
+#include "support/run_command.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,17 +17,6 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-std::string run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  BOOST_REQUIRE(p);
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  BOOST_TEST(pclose(p) == 0);
-  return out;
-}
-}  // namespace
 
 BOOST_AUTO_TEST_CASE(rows_follow_the_verdicts) {
   const char* bin = std::getenv("SPHFLUME_BIN");
@@ -47,7 +38,7 @@ BOOST_AUTO_TEST_CASE(rows_follow_the_verdicts) {
   std::ofstream(dir / "studies" / "smoothing-length" / "verdict.json")
       << R"({"study": "smoothing-length", "form": "standard", "metrics": [
            {"name": "height at 1.2 dx", "value": 1.0, "tolerance": 2.0, "pass": true, "unit": "%"}], "findings": []})";
-  const std::string out = run(std::string(bin) + " claims --claims " + (dir / "claims.toml").string() + " --studies " +
+  const std::string out = test_support::run_command(std::string(bin) + " claims --claims " + (dir / "claims.toml").string() + " --studies " +
                               (dir / "studies").string() + " --out " + (dir / "claims.tex").string());
   BOOST_TEST_MESSAGE(out);
   std::istringstream lines(out);
@@ -93,7 +84,7 @@ BOOST_AUTO_TEST_CASE(a_comparison_is_judged_by_what_its_finding_says) {
              "findings": ["thesis: not this one", ")" << cases[k].second << R"("]})";
   }
   claims.close();
-  const std::string out = run(std::string(bin) + " claims --claims " + dir.string() + ".toml --studies " + dir.string());
+  const std::string out = test_support::run_command(std::string(bin) + " claims --claims " + dir.string() + ".toml --studies " + dir.string());
   BOOST_TEST_MESSAGE(out);
   std::istringstream lines(out);
   for (const auto& [verdict, finding] : cases) {

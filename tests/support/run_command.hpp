@@ -1,0 +1,21 @@
+// For tests of the command-line programs: the standard output of a shell command, checked to
+// have exited with status 0.
+#pragma once
+#include <boost/test/unit_test.hpp>
+
+#include <cstdio>
+#include <string>
+
+namespace test_support {
+
+inline std::string run_command(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  BOOST_REQUIRE(p);
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  BOOST_TEST(pclose(p) == 0, "exit status of: " << cmd);
+  return out;
+}
+
+}  // namespace test_support
