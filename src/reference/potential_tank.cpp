@@ -73,9 +73,45 @@ struct PotentialTank::Field {
   std::vector<double> phi;  // per node (i, j), j = 0..nz (the surface row included)
   std::vector<double> eta_t, phis_t, w;  // Eulerian rates and phi_y on the surface, per column
   Eigen::SparseMatrix<double> A;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-  bool analysed = false;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;  // of A or of a recent A
+  bool analysed = false, factorised = false, renew = false;
   std::vector<Eigen::Triplet<double>> triplets;
+
+  // A x = b. The surface, and with it A, moves little from one Runge-Kutta stage to the next, so
+  // the LU factorisation of a recent A is kept and corrected by iterative refinement (Wilkinson;
+  // Golub & Van Loan, sec. 3.5.3), x += LU^-1 (b - A x), until the residual is below 1e-12 of b:
+  // a solve and a product a round against a factorisation (about ten solves' work). A fresh
+  // factorisation is made when the kept one needs more than `max_rounds` rounds, and for the
+  // next solve when it needed `renew_after` or more.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) {
+    constexpr double tolerance = 1e-12;
+    constexpr int max_rounds = 20, renew_after = 12;
+    if (factorised && !renew) {
+      const double limit = tolerance * b.norm();
+      Eigen::VectorXd x = lu.solve(b);
+      for (int round = 1; round <= max_rounds; ++round) {
+        const Eigen::VectorXd r = b - A * x;
+        if (r.norm() <= limit) {
+          renew = round > renew_after;
+          return x;
+        }
+        x += lu.solve(r);
+      }
+    }
+    factorise();
+    return lu.solve(b);
+  }
+  void factorise() {
+    if (!analysed) {
+      lu.analyzePattern(A);
+      analysed = true;
+    }
+    lu.factorize(A);
+    if (lu.info() != Eigen::Success)
+      throw std::runtime_error("reference tank: the Laplace system cannot be solved (" + lu.lastErrorMessage() + ")");
+    factorised = true;
+    renew = false;
+  }
 };
 
 namespace {
@@ -241,7 +277,7 @@ Eigen::VectorXd PotentialTank::assemble(const std::vector<double>& surface, cons
   return rhs;
 }
 
-// phi on every node for the state (eta, phis) at time t; the factorisation is kept for phi_t.
+// phi on every node for the state (eta, phis) at time t; the matrix is kept for phi_t.
 void PotentialTank::solve_laplace(double t, const std::vector<double>& eta, const std::vector<double>& phis) {
   set_geometry(t, eta);
   Field& f = *field_;
@@ -250,14 +286,7 @@ void PotentialTank::solve_laplace(double t, const std::vector<double>& eta, cons
   const int n = nx_ * nz_;
   f.A.resize(n, n);
   f.A.setFromTriplets(f.triplets.begin(), f.triplets.end());
-  if (!f.analysed) {
-    f.lu.analyzePattern(f.A);
-    f.analysed = true;
-  }
-  f.lu.factorize(f.A);
-  if (f.lu.info() != Eigen::Success)
-    throw std::runtime_error("reference tank: the Laplace system cannot be solved (" + f.lu.lastErrorMessage() + ")");
-  f.phi = unpack(f.lu.solve(rhs), phis);
+  f.phi = unpack(f.solve(rhs), phis);
 }
 
 std::vector<double> PotentialTank::unpack(const Eigen::VectorXd& sol, const std::vector<double>& surface) const {
@@ -394,7 +423,7 @@ std::vector<PotentialTank::Kinematics> PotentialTank::kinematics_at(const std::v
   for (int i = 0; i < nx_; ++i) surface_phit[i] = f.phis_t[i] - f.w[i] * f.eta_t[i];
   const double pa = f.paddle.a, pu = f.paddle.u;
   const std::vector<double> phit = unpack(
-      f.lu.solve(assemble(surface_phit, [&](int i, int j) { return i == 0 ? pa + pu * phiyy[j] : 0.0; }, false)),
+      f.solve(assemble(surface_phit, [&](int i, int j) { return i == 0 ? pa + pu * phiyy[j] : 0.0; }, false)),
       surface_phit);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const double x = points[k].first, y = points[k].second;
