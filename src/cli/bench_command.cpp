@@ -16,6 +16,7 @@
 #include "flume/flume.hpp"
 #include "io/outputs.hpp"
 #include "io/scene.hpp"
+#include "sph/effects.hpp"
 
 namespace cli {
 
@@ -49,11 +50,24 @@ int write_json(const BenchArgs& a, const nlohmann::json& out) {
   return exit_ok;
 }
 
-Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}, int repeats = 0) {
+// The scene a variant measures, at `rows` particles per depth.
+flume::FlumeSpec variant_spec(const BenchArgs& a, int rows, const Variant& variant) {
   std::vector<std::string> sets = variant.scene.empty() ? a.sets : variant.sets;
   sets.push_back("resolution.particles_per_depth=" + std::to_string(rows));
   flume::FlumeSpec spec = io::load_scene(variant.scene.empty() ? a.scene : variant.scene, sets);
   if (variant.change) variant.change(spec);
+  return spec;
+}
+
+// Why the solver would refuse a variant's effects (exclusive or incompatible ones), or "".
+std::string refusal(const flume::FlumeSpec& spec) {
+  const std::vector<std::string> listed = sph::listed_names(spec.effects);
+  if (std::string why = sph::exclusive_conflict(listed); !why.empty()) return why;
+  return sph::incompatible_conflict(listed);
+}
+
+Measure measure(const BenchArgs& a, int rows, int threads, const Variant& variant = {}, int repeats = 0) {
+  const flume::FlumeSpec spec = variant_spec(a, rows, variant);
   omp_set_num_threads(threads);
   Measure best{0, 0, 0, 0, 0};
   for (int r = 0; r < (repeats > 0 ? repeats : a.repeats); ++r) {
@@ -186,16 +200,10 @@ Action add_bench_command(CLI::App& app) {
     // density diffusion beside delta-SPH) is reported as such, with the solver's reason.
     std::vector<double> best(variants.size(), 0.0);
     std::vector<std::string> not_applicable(variants.size());
+    for (std::size_t k = 1; k < variants.size(); ++k) not_applicable[k] = refusal(variant_spec(*a, rows, variants[k].variant));
     for (int r = 0; r < a->repeats; ++r)
-      for (std::size_t k = 0; k < variants.size(); ++k) {
-        if (!not_applicable[k].empty()) continue;
-        try {
-          best[k] = std::max(best[k], measure(*a, rows, th, variants[k].variant, 1).steps_per_s);
-        } catch (const std::exception& e) {
-          if (k == 0) throw;  // the scene itself
-          not_applicable[k] = e.what();
-        }
-      }
+      for (std::size_t k = 0; k < variants.size(); ++k)
+        if (not_applicable[k].empty()) best[k] = std::max(best[k], measure(*a, rows, th, variants[k].variant, 1).steps_per_s);
     const double base = 1.0 / best[0];
     for (std::size_t k = 0; k < variants.size(); ++k) {
       const auto& v = variants[k];
