@@ -1,12 +1,18 @@
 // `sphflume claims`: the report's opening table, thesis claim | sphflume's result | verdict, for
-// every result of the thesis (report/thesis_claims.toml), from each study's verdict.json.
+// every result of the thesis (report/thesis_claims.toml), from each study's verdict.json; and
+// after it every metric the production preset misses, each with what was measured about its
+// cause (report/misses.toml), so that no miss can stand in the report without its reason, nor
+// an explanation outlive the miss it explains.
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -19,11 +25,25 @@ namespace cli {
 
 namespace {
 struct ClaimsArgs {
-  std::string claims = "report/thesis_claims.toml", studies = "out/studies", out;
+  std::string claims = "report/thesis_claims.toml", misses = "report/misses.toml", studies = "out/studies", out;
+};
+
+// A metric a study misses: "name = value unit (bound tolerance)".
+struct Missed {
+  std::string study, name, text;
+};
+
+// An explanation of misses (report/misses.toml): the metrics of `study` whose names contain
+// `metric`, why they miss (`why`, with the numbers that show it) and what was tried.
+struct Explanation {
+  std::string study, metric, why, tried;
+  std::vector<Missed> covers;
 };
 
 struct Row {
   std::string thesis, study, result, verdict;
+  std::vector<std::string> others;  // the other schemes' verdicts, where the study measures them
+  std::string before;               // the claim's verdict with the earlier production preset, as measured then
 };
 
 std::string number_text(double v) {
@@ -31,6 +51,12 @@ std::string number_text(double v) {
   s.precision(3);
   s << v;
   return s.str();
+}
+
+std::string metric_text(const nlohmann::json& m) {
+  std::string unit = m.value("unit", std::string());
+  return m.value("name", std::string()) + " = " + number_text(m.value("value", 0.0)) + (unit.empty() ? "" : " " + unit) +
+         " (bound " + number_text(m.value("tolerance", 0.0)) + ")";
 }
 
 // A comparison's verdict from the words of its finding: the studies state each comparison with
@@ -45,9 +71,20 @@ std::string verdict_of_finding(const std::string& text) {
   return "";
 }
 
-// The claim's row from its study's verdict.
+// Which scheme a metric measures, from its name: the thesis's (kept to reproduce the thesis),
+// the earlier production preset (fourtakas), or else the production preset.
+std::string scheme_of(const std::string& metric_name) {
+  if (metric_name.find("thesis") != std::string::npos) return "thesis preset";
+  if (metric_name.find("fourtakas") != std::string::npos) return "fourtakas preset";
+  return "production preset";
+}
+bool production_metric(const std::string& name) { return scheme_of(name) == "production preset"; }
+
+// The claim's row from its study's verdict: the verdict of the production preset's metrics (or,
+// where the study measures only the thesis's scheme, of its), the other schemes' beside it.
 Row row_of(const toml::table& claim, const std::string& studies_dir) {
-  Row r{claim["thesis"].value_or(std::string()), claim["study"].value_or(std::string()), "", ""};
+  Row r{claim["thesis"].value_or(std::string()), claim["study"].value_or(std::string()), "", "", {},
+        claim["before"].value_or(std::string())};
   const std::string contains = claim["metrics"].value_or(std::string()), finding = claim["finding"].value_or(std::string());
   const bool judged_by_finding = claim["judge"].value_or(std::string()) == "finding";
   std::ifstream in(studies_dir + "/" + r.study + "/verdict.json");
@@ -57,21 +94,29 @@ Row row_of(const toml::table& claim, const std::string& studies_dir) {
     return r;
   }
   const nlohmann::json v = nlohmann::json::parse(in);
-  int matched = 0, passed = 0;
-  std::string worst;
+  struct Tally {
+    int matched = 0, passed = 0;
+    std::string worst;
+    std::string verdict() const { return matched == 0 ? "no metric" : passed == matched ? "meets" : "misses"; }
+    std::string counts() const { return std::to_string(passed) + " of " + std::to_string(matched) + " metrics within tolerance"; }
+  };
+  const std::vector<std::string> schemes{"production preset", "thesis preset", "fourtakas preset"};
+  std::vector<Tally> tally(schemes.size());
   for (const auto& m : v["metrics"]) {
     const std::string name = m.value("name", std::string());
     if (name.find(contains) == std::string::npos) continue;
-    ++matched;
+    Tally& t = tally[std::find(schemes.begin(), schemes.end(), scheme_of(name)) - schemes.begin()];
+    ++t.matched;
     const bool pass = m.value("pass", false);
-    passed += pass ? 1 : 0;
-    if (!pass && worst.empty())
-      worst = name + " = " + number_text(m.value("value", 0.0)) + " " + m.value("unit", std::string()) + " (bound " +
-              number_text(m.value("tolerance", 0.0)) + ")";
+    t.passed += pass ? 1 : 0;
+    if (!pass && t.worst.empty()) t.worst = metric_text(m);
   }
+  std::size_t primary = 0;
+  while (primary + 1 < schemes.size() && tally[primary].matched == 0) ++primary;
   std::ostringstream s;
-  s << passed << " of " << matched << " metrics within tolerance";
-  if (!worst.empty()) s << "; misses: " << worst;
+  if (primary != 0) s << schemes[primary] << ": ";
+  s << tally[primary].counts();
+  if (!tally[primary].worst.empty()) s << "; misses: " << tally[primary].worst;
   std::string quoted;
   if (!finding.empty())
     for (const auto& f : v["findings"]) {
@@ -86,25 +131,140 @@ Row row_of(const toml::table& claim, const std::string& studies_dir) {
     r.verdict = verdict_of_finding(quoted);
     if (r.verdict.empty()) r.verdict = quoted.empty() ? "no finding" : "no verdict in the finding";
   } else {
-    r.verdict = matched == 0 ? "no metric" : passed == matched ? "meets" : "misses";
+    r.verdict = tally[primary].verdict();
   }
   if (v.value("form", std::string("standard")) != "standard") r.verdict += " (" + v.value("form", std::string()) + " form)";
+  for (std::size_t k = primary + 1; k < schemes.size(); ++k)
+    if (tally[k].matched > 0) r.others.push_back(schemes[k] + ": " + tally[k].verdict() + " (" + tally[k].counts() + ")");
   return r;
+}
+
+// Every production metric that misses, in the studies' alphabetical order.
+std::vector<Missed> missed_metrics(const std::string& studies_dir) {
+  std::vector<std::filesystem::path> verdicts;
+  if (std::filesystem::is_directory(studies_dir))
+    for (const auto& d : std::filesystem::directory_iterator(studies_dir))
+      if (std::filesystem::is_regular_file(d.path() / "verdict.json")) verdicts.push_back(d.path() / "verdict.json");
+  std::sort(verdicts.begin(), verdicts.end());
+  std::vector<Missed> out;
+  for (const auto& path : verdicts) {
+    std::ifstream in(path);
+    const nlohmann::json v = nlohmann::json::parse(in);
+    const std::string study = v.value("study", path.parent_path().filename().string());
+    for (const auto& m : v["metrics"]) {
+      const std::string name = m.value("name", std::string());
+      if (!m.value("pass", false) && production_metric(name)) out.push_back({study, name, metric_text(m)});
+    }
+  }
+  return out;
+}
+
+// Reads report/misses.toml; a malformed entry is refused naming its line and key.
+std::vector<Explanation> read_explanations(const std::string& file) {
+  const toml::table root = toml::parse_file(file);
+  std::vector<Explanation> out;
+  const toml::array* entries = root["miss"].as_array();
+  if (!entries) return out;
+  for (const toml::node& n : *entries) {
+    const toml::table* t = n.as_table();
+    const auto line = [&](const toml::node& at) { return file + ":" + std::to_string(at.source().begin.line) + ": "; };
+    if (!t) throw std::runtime_error(line(n) + "expected [[miss]] tables");
+    Explanation e;
+    for (const auto& [key, value] : *t) {
+      const std::optional<std::string> text = value.value<std::string>();
+      if (!text || text->empty()) throw std::runtime_error(line(value) + "key 'miss." + std::string(key.str()) + "': expected a non-empty string");
+      if (key == "study") e.study = *text;
+      else if (key == "metric") e.metric = *text;
+      else if (key == "why") e.why = *text;
+      else if (key == "tried") e.tried = *text;
+      else throw std::runtime_error(line(value) + "key 'miss." + std::string(key.str()) + "': unknown key (study, metric, why, tried)");
+    }
+    for (const char* required : {"study", "metric", "why"})
+      if (!t->contains(required)) throw std::runtime_error(line(n) + "key 'miss." + required + "': missing");
+    out.push_back(e);
+  }
+  return out;
+}
+
+// Each miss goes to the first explanation that covers it; those no explanation covers are returned.
+std::vector<Missed> assign(std::vector<Explanation>& explanations, const std::vector<Missed>& missed) {
+  std::vector<Missed> unexplained;
+  for (const Missed& m : missed) {
+    Explanation* e = nullptr;
+    for (auto& x : explanations)
+      if (x.study == m.study && m.name.find(x.metric) != std::string::npos) { e = &x; break; }
+    if (e) e->covers.push_back(m);
+    else unexplained.push_back(m);
+  }
+  return unexplained;
+}
+
+// What an explanation covers, in a sentence: up to three metrics, then how many more.
+std::string covered_text(const Explanation& e) {
+  std::string s;
+  for (std::size_t i = 0; i < e.covers.size() && i < 3; ++i) s += (i ? "; " : "") + e.covers[i].text;
+  if (e.covers.size() > 3) s += "; and " + std::to_string(e.covers.size() - 3) + " more of the same kind";
+  return s;
+}
+
+// A study's name in typewriter type, breakable after its hyphens (narrow table columns).
+std::string tex_study(const std::string& name) {
+  std::string out;
+  for (char ch : studies::tex_escape(name)) out += ch == '-' ? std::string("-\\allowbreak{}") : std::string(1, ch);
+  return "\\texttt{" + out + "}";
+}
+
+std::string tex_misses(const std::vector<Explanation>& explanations, const std::vector<Missed>& unexplained) {
+  std::ostringstream t;
+  t << "\\section*{What the production preset misses, and why}\n"
+       "Every metric of the studies above that the production preset misses, with what was measured about its cause "
+       "and what was tried (report/misses.toml); a miss with no measured cause is marked so. Misses of the thesis's "
+       "own scheme and of the earlier production preset are in the table above and in each study's section.\n\n"
+       "{\\small\\begin{longtable}{>{\\raggedright\\arraybackslash}p{2.3cm}>{\\raggedright\\arraybackslash}p{5.2cm}"
+       ">{\\raggedright\\arraybackslash}p{8.2cm}}\n\\toprule\nstudy & what misses & why, and what was tried\\\\\n"
+       "\\midrule\\endhead\n";
+  for (const Explanation& e : explanations) {
+    if (e.covers.empty()) continue;
+    t << tex_study(e.study) << " & " << studies::tex_escape(covered_text(e)) << " & "
+      << studies::tex_escape(e.why) << (e.tried.empty() ? "" : " Tried: " + studies::tex_escape(e.tried)) << "\\\\\n";
+  }
+  for (const Missed& m : unexplained)
+    t << tex_study(m.study) << " & " << studies::tex_escape(m.text)
+      << " & \\textbf{no measured cause yet}\\\\\n";
+  t << "\\bottomrule\n\\end{longtable}}\n";
+  return t.str();
+}
+
+// The other schemes' verdicts, and the earlier production preset's as measured then (where the
+// study no longer runs it), in a sentence.
+std::string beside_text(const Row& r) {
+  std::string s;
+  for (const std::string& o : r.others) s += (s.empty() ? "" : "; ") + o;
+  const bool fourtakas_measured = std::any_of(r.others.begin(), r.others.end(), [](const std::string& o) {
+    return o.rfind("fourtakas", 0) == 0;
+  });
+  if (!r.before.empty() && !fourtakas_measured) s += (s.empty() ? "" : "; ") + std::string("earlier production preset: ") + r.before;
+  return s;
 }
 
 std::string tex_table(const std::vector<Row>& rows) {
   std::ostringstream t;
   t << "% generated by sphflume claims from report/thesis_claims.toml and out/studies/*/verdict.json\n"
        "\\section*{The thesis's results and sphflume's}\n"
-       "Each result of the thesis, the study that tests it, what sphflume measured and the verdict against the "
-       "tolerance the study states (section of each study below).\n\n"
-       "{\\small\\begin{longtable}{>{\\raggedright\\arraybackslash}p{4.6cm}>{\\raggedright\\arraybackslash}p{9.2cm}p{1.6cm}}\n\\toprule\nthesis claim & sphflume's result & verdict\\\\\n"
+       "Each result of the thesis, the study that tests it, what sphflume's production preset measured and the verdict "
+       "against the tolerance the study states (section of each study below); beside it the verdicts of the thesis's "
+       "own scheme where the study runs it, and of the earlier production preset (\\texttt{fourtakas}, the production "
+       "preset until 2026-12-17): measured in the same run where the study still runs it, else as measured with it "
+       "then, dated.\n\n"
+       "{\\small\\begin{longtable}{>{\\raggedright\\arraybackslash}p{3.4cm}>{\\raggedright\\arraybackslash}p{7.0cm}"
+       ">{\\raggedright\\arraybackslash}p{1.5cm}>{\\raggedright\\arraybackslash}p{4.0cm}}\n\\toprule\n"
+       "thesis claim & sphflume's result & verdict & the thesis's scheme; the earlier preset\\\\\n"
        "\\midrule\\endhead\n";
   for (const Row& r : rows)
-    t << studies::tex_escape(r.thesis) << " (\\texttt{" << studies::tex_escape(r.study) << "}) & "
+    t << studies::tex_escape(r.thesis) << " (" << tex_study(r.study) << ") & "
       << studies::tex_escape(r.result) << " & "
       << (r.verdict == "meets" || r.verdict == "holds" ? r.verdict : "\\textbf{" + studies::tex_escape(r.verdict) + "}")
-      << "\\\\\n";
+      << " & " << studies::tex_escape(beside_text(r)) << "\\\\\n";
   t << "\\bottomrule\n\\end{longtable}}\n";
   return t.str();
 }
@@ -116,8 +276,11 @@ Action add_claims_command(CLI::App& app) {
                                              "(report/thesis_claims.toml) from each study's verdict.json");
   c->add_option("--claims", a->claims, "The claims file (default report/thesis_claims.toml)");
   c->add_option("--studies", a->studies, "Where the studies wrote their verdicts (default out/studies)");
-  c->add_option("--out", a->out, "Also write the table as LaTeX to this file (the report's opening table)");
-  return [a]() -> int {
+  c->add_option("--misses", a->misses,
+                "What was measured about each miss of the production preset (default report/misses.toml; "
+                "without it every miss reads 'no measured cause yet')");
+  c->add_option("--out", a->out, "Also write the tables as LaTeX to this file (the report's opening tables)");
+  return [a, c]() -> int {
     toml::table root;
     try {
       root = toml::parse_file(a->claims);
@@ -132,11 +295,35 @@ Action add_claims_command(CLI::App& app) {
     }
     std::vector<Row> rows;
     for (const toml::node& n : *claims) rows.push_back(row_of(*n.as_table(), a->studies));
-    for (const Row& r : rows)
+    for (const Row& r : rows) {
       std::printf("%-9s %-22s %s\n          %s\n", r.verdict.c_str(), r.study.c_str(), r.thesis.c_str(), r.result.c_str());
+      if (const std::string b = beside_text(r); !b.empty()) std::printf("          beside: %s\n", b.c_str());
+    }
+
+    std::vector<Explanation> explanations;
+    const bool misses_given = c->count("--misses") > 0;
+    if (misses_given || std::filesystem::exists(a->misses)) {
+      try {
+        explanations = read_explanations(a->misses);
+      } catch (const toml::parse_error& e) {
+        std::cerr << "sphflume claims: " << a->misses << ":" << e.source().begin.line << ": " << e.description() << "\n";
+        return exit_bad_input;
+      } catch (const std::exception& e) {
+        std::cerr << "sphflume claims: " << e.what() << "\n";
+        return exit_bad_input;
+      }
+    }
+    const std::vector<Missed> unexplained = assign(explanations, missed_metrics(a->studies));
+    std::printf("\nWhat the production preset misses, and why:\n");
+    for (const Explanation& e : explanations)
+      if (!e.covers.empty())
+        std::printf("  %-22s %s\n          why: %s%s%s\n", e.study.c_str(), covered_text(e).c_str(), e.why.c_str(),
+                    e.tried.empty() ? "" : " Tried: ", e.tried.c_str());
+    for (const Missed& m : unexplained) std::printf("  %-22s %s\n          why: no measured cause yet\n", m.study.c_str(), m.text.c_str());
+
     if (!a->out.empty()) {
       std::filesystem::create_directories(std::filesystem::path(a->out).parent_path());
-      io::write_text_atomically(a->out, tex_table(rows));
+      io::write_text_atomically(a->out, tex_table(rows) + tex_misses(explanations, unexplained));
     }
     return exit_ok;
   };

@@ -5,6 +5,7 @@
 // dummy-particle walls, further layers behind that line fill the kernel support.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "flume/flume.hpp"
@@ -36,6 +37,84 @@ void sample_polyline(const std::vector<Point>& line, double step, bool closed,
   if (closed && !out.empty() && out.size() > 1 &&
       std::hypot(out.back().x - out.front().x, out.back().y - out.front().y) < 0.5 * step)
     out.pop_back();
+}
+
+// The point at arc length s (0 <= s < perimeter) along a closed polygon.
+Point point_along(const std::vector<Point>& ring, double s) {
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const Point& a = ring[k];
+    const Point& b = ring[(k + 1) % ring.size()];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (s <= len || k + 1 == ring.size()) {
+      const double t = len > 0 ? std::min(s / len, 1.0) : 0.0;
+      return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    }
+    s -= len;
+  }
+  return ring.front();
+}
+
+// Where an obstacle's wall ring enters the bed (an obstacle's polygon reaches below the bed's
+// surface: a rectangle is sunk 2 dx into it, a block may stand on a raised bed), the ring's
+// samples every `step` from its start (`count` of them, at arc lengths 0, step, ...) are kept
+// only above half a spacing over the bed's first wall layer, so on a steep face the first kept
+// one can lie up to 1.5 spacings along the ring from where the ring meets that layer. Where the
+// ring's line between the two passes farther than 0.7 spacings from every wall particle so far
+// (`walls`: the bed's layers, the ring's kept samples), a water particle fits there out of the
+// wall backstop's reach (0.7 dx): the stability suite's block on a step let one in. Returns the
+// points that close each such gap, spaced evenly from the crossing to the kept sample;
+// `height(p)` is p's height above the bed's first layer. Rings that leave no such gap (a gentle
+// slope's foot, where the bed's layer lies close under the ring) get no point, so their layout
+// is as it was to the bit.
+template <class Height>
+std::vector<Point> junction_points(const std::vector<Point>& ring, double step, std::size_t count, const Height& height,
+                                   const sph::WallParticles& walls) {
+  const double total = perimeter(ring);
+  const auto wrap = [total](double s) { return s - total * std::floor(s / total); };
+  // Where the ring crosses the layer: sign changes on a fine scan, refined by bisection.
+  std::vector<double> crossings;
+  const int scan = std::max(64, static_cast<int>(std::ceil(32 * total / step)));
+  for (int k = 0; k < scan; ++k) {
+    double a = total * k / scan, b = total * (k + 1) / scan;
+    const bool above_a = height(point_along(ring, a)) > 0;
+    if (above_a == (height(point_along(ring, b)) > 0)) continue;
+    for (int it = 0; it < 60; ++it) {
+      const double m = 0.5 * (a + b);
+      ((height(point_along(ring, m)) > 0) == above_a ? a : b) = m;
+    }
+    crossings.push_back(0.5 * (a + b));
+  }
+  std::vector<double> kept;  // arc lengths of the samples kept
+  for (std::size_t j = 0; j < count; ++j)
+    if (height(point_along(ring, j * step)) > 0.5 * step) kept.push_back(j * step);
+  std::vector<Point> out;
+  if (crossings.size() < 2 || kept.empty()) return out;
+  // From a crossing to the nearest kept sample in the direction `dir` (+1 along the ring, -1 back).
+  const auto close_gap = [&](double from, int dir) {
+    double gap = total;
+    for (double s : kept) gap = std::min(gap, wrap(dir * (s - from)));
+    for (double c : crossings)  // the run ends at the next crossing: no sample between means no run to close
+      if (c != from && wrap(dir * (c - from)) < gap) return;
+    if (gap <= 1.2 * step) return;
+    double widest = 0;  // the ring's line from the crossing to the kept sample: its largest distance to a wall particle
+    for (int q = 1; q < 64; ++q) {
+      const Point p = point_along(ring, wrap(from + dir * gap * q / 64));
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t w = 0; w < walls.size(); ++w) nearest = std::min(nearest, std::hypot(walls.x[w] - p.x, walls.y[w] - p.y));
+      widest = std::max(widest, nearest);
+    }
+    if (widest <= 0.7 * step) return;
+    const long n = static_cast<long>(std::ceil(gap / (1.2 * step)));
+    for (long j = 1; j < n; ++j) {
+      const Point p = point_along(ring, wrap(from + dir * gap * j / n));
+      if (height(p) > 0.5 * step) out.push_back(p);
+    }
+  };
+  for (double c : crossings) {
+    const double ahead = height(point_along(ring, wrap(c + 0.25 * step))) > 0 ? +1 : -1;
+    close_gap(c, static_cast<int>(ahead));
+  }
+  return out;
 }
 
 double signed_area(const std::vector<Point>& p) {
@@ -218,9 +297,12 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
       if (!(a > 0) || a > area || a < 0.25 * ws * perimeter(ring)) break;
       std::vector<Point> pts;
       sample_polyline(ring, ws, true, pts);
-      // Below the bed surface the bed's own layers are the wall already.
+      // Below the bed surface the bed's own layers are the wall already; where the ring enters
+      // the bed its particles are brought to within a spacing of the bed's first layer.
+      const auto above_bed_layer = [&](const Point& p) { return p.y - (bed_height(spec_.bed, p.x) - 0.5 * dx); };
       for (const Point& p : pts)
-        if (p.y > bed_height(spec_.bed, p.x) - 0.5 * dx + 0.5 * ws) walls.add(p.x, p.y, 0);
+        if (above_bed_layer(p) > 0.5 * ws) walls.add(p.x, p.y, 0);
+      for (const Point& p : junction_points(ring, ws, pts.size(), above_bed_layer, walls)) walls.add(p.x, p.y, 0);
     }
   }
 

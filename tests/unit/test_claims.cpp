@@ -97,3 +97,75 @@ BOOST_AUTO_TEST_CASE(a_comparison_is_judged_by_what_its_finding_says) {
   fs::remove_all(dir);
   fs::remove(dir.string() + ".toml");
 }
+
+// A claim's verdict is the production preset's, the other schemes' beside it. After the claims:
+// every metric the production preset misses, beside what was measured about
+// it (the misses file); a miss no entry covers says so; the thesis's and the fourtakas preset's
+// misses are not listed; an entry whose metrics pass is not shown; a bad entry is refused with
+// its file, line and key.
+BOOST_AUTO_TEST_CASE(every_production_miss_is_listed_with_its_cause) {
+  const char* bin = std::getenv("SPHFLUME_BIN");
+  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set");
+  const fs::path dir = fs::temp_directory_path() / "sphflume_test_claims_misses";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "studies" / "wave-decay");
+  std::ofstream(dir / "claims.toml") << "[[claim]]\nthesis = \"waves keep their height\"\nstudy = \"wave-decay\"\nmetrics = \"decay\"\n"
+                                        "before = \"misses: 7 %/L (then)\"\n"
+                                        "[[claim]]\nthesis = \"case 1\"\nstudy = \"validation\"\nmetrics = \"Biesel\"\n"
+                                        "before = \"meets (2026-12-14)\"\n";
+  std::ofstream(dir / "studies" / "wave-decay" / "verdict.json")
+      << R"({"study": "wave-decay", "form": "standard", "metrics": [
+           {"name": "decay per wavelength, thesis preset, 10 per depth", "value": 50, "tolerance": 3, "pass": false, "unit": "%"},
+           {"name": "decay per wavelength, fourtakas preset, 10 per depth", "value": 7, "tolerance": 3, "pass": false, "unit": "%"},
+           {"name": "decay per wavelength, modern preset, 10 per depth", "value": 2, "tolerance": 3, "pass": true, "unit": "%"},
+           {"name": "celerity error, modern preset, kh = 3", "value": -2.9, "tolerance": 2, "pass": false, "unit": "%"},
+           {"name": "height at 1L / Biesel - 1, modern preset", "value": 4, "tolerance": 3, "pass": false, "unit": "%"}],
+           "findings": []})";
+  std::ofstream(dir / "misses.toml") << "[[miss]]\nstudy = \"wave-decay\"\nmetric = \"celerity error\"\nwhy = \"the kernel: h = 0.06 L\"\n"
+                                        "tried = \"30 per depth: -0.67 %\"\n"
+                                        "[[miss]]\nstudy = \"wave-decay\"\nmetric = \"decay per wavelength, modern\"\nwhy = \"stale\"\n";
+  const std::string cmd = std::string(bin) + " claims --claims " + (dir / "claims.toml").string() + " --studies " +
+                          (dir / "studies").string() + " --misses " + (dir / "misses.toml").string() + " --out " +
+                          (dir / "claims.tex").string();
+  const std::string out = test_support::run_command(cmd);
+  BOOST_TEST_MESSAGE(out);
+  // The claim's verdict is the production preset's; the thesis's and the earlier preset's stand
+  // beside it, measured where the study runs them (then `before` is not shown), else `before`.
+  std::istringstream lines(out);
+  std::string row, result, beside, row2, result2, beside2;
+  std::getline(lines, row), std::getline(lines, result), std::getline(lines, beside);
+  std::getline(lines, row2), std::getline(lines, result2), std::getline(lines, beside2);
+  BOOST_TEST(row.rfind("meets", 0) == 0, row);
+  BOOST_TEST(result.find("1 of 1 metrics within tolerance") != std::string::npos, result);
+  BOOST_TEST(beside.find("beside: thesis preset: misses (0 of 1 metrics within tolerance); fourtakas preset: misses") !=
+                 std::string::npos, beside);
+  BOOST_TEST(beside.find("then") == std::string::npos, beside);
+  BOOST_TEST(row2.rfind("not run", 0) == 0, row2);
+  BOOST_TEST(beside2.find("beside: earlier production preset: meets (2026-12-14)") != std::string::npos, beside2);
+  const std::string misses = out.substr(std::min(out.size(), out.find("What the production preset misses")));
+  BOOST_TEST(misses.find("celerity error, modern preset, kh = 3 = -2.9 % (bound 2)") != std::string::npos);
+  BOOST_TEST(misses.find("why: the kernel: h = 0.06 L Tried: 30 per depth: -0.67 %") != std::string::npos);
+  BOOST_TEST(misses.find("height at 1L / Biesel - 1, modern preset = 4 % (bound 3)\n          why: no measured cause yet") !=
+             std::string::npos);
+  BOOST_TEST(misses.find("thesis preset") == std::string::npos);
+  BOOST_TEST(misses.find("fourtakas") == std::string::npos);
+  BOOST_TEST(misses.find("stale") == std::string::npos);  // its metric passes
+  std::ifstream tex(dir / "claims.tex");
+  std::stringstream t;
+  t << tex.rdbuf();
+  BOOST_TEST(t.str().find("What the production preset misses, and why") != std::string::npos);
+  BOOST_TEST(t.str().find("\\textbf{no measured cause yet}") != std::string::npos);
+
+  // A misspelt key is refused naming the file, its line and the key; the table is not rewritten.
+  std::ofstream(dir / "misses.toml") << "[[miss]]\nstudy = \"wave-decay\"\nmetric = \"celerity error\"\nwhy = \"x\"\ntryed = \"y\"\n";
+  const std::string before = t.str();
+  const std::string refused = test_support::run_command(cmd + " 2>&1; echo \"exit $?\"");
+  BOOST_TEST_MESSAGE(refused);
+  BOOST_TEST(refused.find("misses.toml:5: key 'miss.tryed': unknown key") != std::string::npos);
+  BOOST_TEST(refused.find("exit 2") != std::string::npos);
+  std::ifstream again(dir / "claims.tex");
+  std::stringstream after;
+  after << again.rdbuf();
+  BOOST_TEST(after.str() == before);
+  fs::remove_all(dir);
+}

@@ -96,6 +96,49 @@ BOOST_AUTO_TEST_CASE(water_keeps_off_an_obstacle_face_off_the_lattice) {
   }
 }
 
+// An obstacle standing on a raised bed (the stability suite's block on a step; its polygon
+// reaches down into the step): its first wall layer must meet the bed's with no gap a particle
+// could pass. Every point of that layer's line, from the bed's first layer up each face and
+// over the top, lies within the wall backstop's reach (0.7 dx) of a wall particle; a face's
+// line between two of its own particles is 0.5 dx from them. The layout before 2026-12-25 left
+// 0.78 dx where the block's lee face met the step, and one particle went in there.
+BOOST_AUTO_TEST_CASE(obstacle_on_a_raised_bed_meets_the_bed_layer) {
+  const auto spec = io::load_scene(std::string(SPHFLUME_SOURCE_DIR) + "/studies/stability/steps_and_corners.toml",
+                                   {"scene.preset=\"modern\"", "scene.settle_s=0"});
+  const flume::Flume fl(spec);
+  const auto& w = fl.solver().walls();
+  const double dx = spec.spacing_m;
+  const auto& poly = spec.obstacles.at(0).polygon;  // the block: x 4.2-4.6, y 0-0.25, the step at 0.15
+  double x0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (const auto& p : poly) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  const double bed_layer = fl.bed_y(0.5 * (x0 + x1)) - 0.5 * dx;
+  const auto nearest_wall = [&](double x, double y) {
+    double d = 1e9;
+    for (std::size_t k = 0; k < w.size(); ++k) d = std::min(d, std::hypot(w.x[k] - x, w.y[k] - y));
+    return d;
+  };
+  // The first layer's line: both faces 0.5 dx inside, from the bed's layer up, and the top.
+  const double left = x0 + 0.5 * dx, right = x1 - 0.5 * dx, top = y1 - 0.5 * dx;
+  double worst = 0, worst_x = 0, worst_y = 0;
+  const auto probe = [&](double x, double y) {
+    const double d = nearest_wall(x, y);
+    if (d > worst) worst = d, worst_x = x, worst_y = y;
+  };
+  for (double y = bed_layer; y <= top; y += 0.02 * dx) probe(left, y), probe(right, y);
+  for (double x = left; x <= right; x += 0.02 * dx) probe(x, top);
+  BOOST_TEST_MESSAGE("the block's first wall layer: farthest point from a wall particle " << worst / dx << " dx at ("
+                                                                                          << worst_x << ", " << worst_y << ")");
+  BOOST_TEST(worst <= 0.7 * dx, "a gap of " << worst / dx << " dx in the block's first wall layer at (" << worst_x << ", "
+                                            << worst_y << ")");
+  // and no wall particle on top of another near the block
+  for (std::size_t k = 0; k < w.size(); ++k)
+    for (std::size_t m = k + 1; m < w.size(); ++m)
+      if (w.x[k] > x0 - 3 * dx && w.x[k] < x1 + 3 * dx && w.y[k] > bed_layer - 3 * dx)
+        BOOST_TEST(std::hypot(w.x[k] - w.x[m], w.y[k] - w.y[m]) > 0.5 * dx,
+                   "(" << w.x[k] << ", " << w.y[k] << ") and (" << w.x[m] << ", " << w.y[m] << ")");
+  BOOST_TEST(fl.wall_penetrations() == 0);
+}
+
 BOOST_AUTO_TEST_CASE(piston_motion_and_trajectory) {
   flume::WavemakerSpec s;
   s.type = flume::WavemakerSpec::Type::Piston;
