@@ -85,7 +85,13 @@ bool production_metric(const std::string& name) { return scheme_of(name) == "pro
 Row row_of(const toml::table& claim, const std::string& studies_dir) {
   Row r{claim["thesis"].value_or(std::string()), claim["study"].value_or(std::string()), "", "", {},
         claim["before"].value_or(std::string())};
-  const std::string contains = claim["metrics"].value_or(std::string()), finding = claim["finding"].value_or(std::string());
+  // `metrics`: a part of the names of the claim's metrics, or a list of parts a name must all contain.
+  std::vector<std::string> parts;
+  if (const toml::array* list = claim["metrics"].as_array())
+    for (const toml::node& p : *list) parts.push_back(p.value_or(std::string()));
+  else
+    parts.push_back(claim["metrics"].value_or(std::string()));
+  const std::string finding = claim["finding"].value_or(std::string());
   const bool judged_by_finding = claim["judge"].value_or(std::string()) == "finding";
   std::ifstream in(studies_dir + "/" + r.study + "/verdict.json");
   if (!in) {
@@ -104,7 +110,7 @@ Row row_of(const toml::table& claim, const std::string& studies_dir) {
   std::vector<Tally> tally(schemes.size());
   for (const auto& m : v["metrics"]) {
     const std::string name = m.value("name", std::string());
-    if (name.find(contains) == std::string::npos) continue;
+    if (!std::all_of(parts.begin(), parts.end(), [&](const std::string& p) { return name.find(p) != std::string::npos; })) continue;
     Tally& t = tally[std::find(schemes.begin(), schemes.end(), scheme_of(name)) - schemes.begin()];
     ++t.matched;
     const bool pass = m.value("pass", false);

@@ -112,7 +112,8 @@ BOOST_AUTO_TEST_CASE(every_production_miss_is_listed_with_its_cause) {
   std::ofstream(dir / "claims.toml") << "[[claim]]\nthesis = \"waves keep their height\"\nstudy = \"wave-decay\"\nmetrics = \"decay\"\n"
                                         "before = \"misses: 7 %/L (then)\"\n"
                                         "[[claim]]\nthesis = \"case 1\"\nstudy = \"validation\"\nmetrics = \"Biesel\"\n"
-                                        "before = \"meets (2026-12-14)\"\n";
+                                        "before = \"meets (2026-12-14)\"\n"
+                                        "[[claim]]\nthesis = \"both parts\"\nstudy = \"wave-decay\"\nmetrics = [\"decay\", \"modern\"]\n";
   std::ofstream(dir / "studies" / "wave-decay" / "verdict.json")
       << R"({"study": "wave-decay", "form": "standard", "metrics": [
            {"name": "decay per wavelength, thesis preset, 10 per depth", "value": 50, "tolerance": 3, "pass": false, "unit": "%"},
@@ -142,6 +143,11 @@ BOOST_AUTO_TEST_CASE(every_production_miss_is_listed_with_its_cause) {
   BOOST_TEST(beside.find("then") == std::string::npos, beside);
   BOOST_TEST(row2.rfind("not run", 0) == 0, row2);
   BOOST_TEST(beside2.find("beside: earlier production preset: meets (2026-12-14)") != std::string::npos, beside2);
+  std::string row3, result3, after3;  // a list of parts: a metric must contain them all
+  std::getline(lines, row3), std::getline(lines, result3), std::getline(lines, after3);
+  BOOST_TEST(row3.rfind("meets", 0) == 0, row3);
+  BOOST_TEST(result3.find("1 of 1 metrics within tolerance") != std::string::npos, result3);
+  BOOST_TEST(after3.find("beside") == std::string::npos, after3);  // the thesis's decay metric lacks "modern"
   const std::string misses = out.substr(std::min(out.size(), out.find("What the production preset misses")));
   BOOST_TEST(misses.find("celerity error, modern preset, kh = 3 = -2.9 % (bound 2)") != std::string::npos);
   BOOST_TEST(misses.find("why: the kernel: h = 0.06 L Tried: 30 per depth: -0.67 %") != std::string::npos);
