@@ -208,7 +208,7 @@ void run_smoothing_length(const StudyContext& ctx, StudyOutput& out) {
   std::vector<Variant> vs;
   for (double h : {0.8, 1.0, 1.2, 1.5, 2.0}) {
     std::ostringstream l;
-    l << "h = " << h << " dx";
+    l << "thesis preset, h = " << h << " dx";  // the preset in the label: the metrics say whose scheme they judge
     vs.push_back({l.str(), "thesis", rows, h});
   }
   const auto o = run_variants("smoothing-length", vs, ctx.sweep);
