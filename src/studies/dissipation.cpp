@@ -139,7 +139,7 @@ void run(const StudyContext& ctx, StudyOutput& out) {
   io::Panel record{"Antinode elevation (x = L/2) over the amplitude set at t = 0", "t / T", "eta / a",
                    {"set key bottom left", "set yrange [-1.15:1.15]"}};
   io::Panel rate{"Amplitude decay rate against resolution", "particles per depth", "decay rate [1/s]",
-                 {"set logscale xy", "set key top right", "set xrange [8:50]"}};
+                 {"set logscale xy", "set key top right", "set xrange [8:50]", "set xtics (10, 20, 40)"}};
   std::size_t colour = 0;
   for (const Config* c : {&modern, &fourtakas, &thesis, &viscous, &viscous_morris}) {
     io::Series s{c->label, std::string("linespoints pt 7 ps 1.2 lw 2 lc rgb '") + io::house_colour(colour) + "'"};
