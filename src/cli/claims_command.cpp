@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -43,8 +44,19 @@ struct Explanation {
 struct Row {
   std::string thesis, study, result, verdict;
   std::vector<std::string> others;  // the other schemes' verdicts, where the study measures them
+  bool fourtakas_measured = false;  // the study runs the earlier production preset itself
   std::string before;               // the claim's verdict with the earlier production preset, as measured then
 };
+
+// Every study's verdict.json under the studies directory, by study, read once.
+using Verdicts = std::map<std::string, nlohmann::json>;
+Verdicts read_verdicts(const std::string& studies_dir) {
+  Verdicts out;
+  if (std::filesystem::is_directory(studies_dir))
+    for (const auto& d : std::filesystem::directory_iterator(studies_dir))
+      if (std::ifstream in(d.path() / "verdict.json"); in) out[d.path().filename().string()] = nlohmann::json::parse(in);
+  return out;
+}
 
 std::string number_text(double v) {
   std::ostringstream s;
@@ -73,18 +85,19 @@ std::string verdict_of_finding(const std::string& text) {
 
 // Which scheme a metric measures, from its name: the thesis's (kept to reproduce the thesis),
 // the earlier production preset (fourtakas), or else the production preset.
-std::string scheme_of(const std::string& metric_name) {
-  if (metric_name.find("thesis") != std::string::npos) return "thesis preset";
-  if (metric_name.find("fourtakas") != std::string::npos) return "fourtakas preset";
-  return "production preset";
+enum Scheme : std::size_t { production, thesis, fourtakas, scheme_count };
+const char* const scheme_names[scheme_count] = {"production preset", "thesis preset", "fourtakas preset"};
+Scheme scheme_of(const std::string& metric_name) {
+  if (metric_name.find("thesis") != std::string::npos) return thesis;
+  if (metric_name.find("fourtakas") != std::string::npos) return fourtakas;
+  return production;
 }
-bool production_metric(const std::string& name) { return scheme_of(name) == "production preset"; }
 
 // The claim's row from its study's verdict: the verdict of the production preset's metrics (or,
 // where the study measures only the thesis's scheme, of its), the other schemes' beside it.
-Row row_of(const toml::table& claim, const std::string& studies_dir) {
+Row row_of(const toml::table& claim, const Verdicts& verdicts) {
   Row r{claim["thesis"].value_or(std::string()), claim["study"].value_or(std::string()), "", "", {},
-        claim["before"].value_or(std::string())};
+        false, claim["before"].value_or(std::string())};
   // `metrics`: a part of the names of the claim's metrics, or a list of parts a name must all contain.
   std::vector<std::string> parts;
   if (const toml::array* list = claim["metrics"].as_array())
@@ -93,34 +106,33 @@ Row row_of(const toml::table& claim, const std::string& studies_dir) {
     parts.push_back(claim["metrics"].value_or(std::string()));
   const std::string finding = claim["finding"].value_or(std::string());
   const bool judged_by_finding = claim["judge"].value_or(std::string()) == "finding";
-  std::ifstream in(studies_dir + "/" + r.study + "/verdict.json");
-  if (!in) {
+  const auto found = verdicts.find(r.study);
+  if (found == verdicts.end()) {
     r.result = "the study has not run (make study-" + r.study + ")";
     r.verdict = "not run";
     return r;
   }
-  const nlohmann::json v = nlohmann::json::parse(in);
+  const nlohmann::json& v = found->second;
   struct Tally {
     int matched = 0, passed = 0;
     std::string worst;
     std::string verdict() const { return matched == 0 ? "no metric" : passed == matched ? "meets" : "misses"; }
     std::string counts() const { return std::to_string(passed) + " of " + std::to_string(matched) + " metrics within tolerance"; }
   };
-  const std::vector<std::string> schemes{"production preset", "thesis preset", "fourtakas preset"};
-  std::vector<Tally> tally(schemes.size());
+  Tally tally[scheme_count];
   for (const auto& m : v["metrics"]) {
     const std::string name = m.value("name", std::string());
     if (!std::all_of(parts.begin(), parts.end(), [&](const std::string& p) { return name.find(p) != std::string::npos; })) continue;
-    Tally& t = tally[std::find(schemes.begin(), schemes.end(), scheme_of(name)) - schemes.begin()];
+    Tally& t = tally[scheme_of(name)];
     ++t.matched;
     const bool pass = m.value("pass", false);
     t.passed += pass ? 1 : 0;
     if (!pass && t.worst.empty()) t.worst = metric_text(m);
   }
   std::size_t primary = 0;
-  while (primary + 1 < schemes.size() && tally[primary].matched == 0) ++primary;
+  while (primary + 1 < scheme_count && tally[primary].matched == 0) ++primary;
   std::ostringstream s;
-  if (primary != 0) s << schemes[primary] << ": ";
+  if (primary != production) s << scheme_names[primary] << ": ";
   s << tally[primary].counts();
   if (!tally[primary].worst.empty()) s << "; misses: " << tally[primary].worst;
   std::string quoted;
@@ -140,26 +152,21 @@ Row row_of(const toml::table& claim, const std::string& studies_dir) {
     r.verdict = tally[primary].verdict();
   }
   if (v.value("form", std::string("standard")) != "standard") r.verdict += " (" + v.value("form", std::string()) + " form)";
-  for (std::size_t k = primary + 1; k < schemes.size(); ++k)
-    if (tally[k].matched > 0) r.others.push_back(schemes[k] + ": " + tally[k].verdict() + " (" + tally[k].counts() + ")");
+  for (std::size_t k = primary + 1; k < scheme_count; ++k)
+    if (tally[k].matched > 0)
+      r.others.push_back(std::string(scheme_names[k]) + ": " + tally[k].verdict() + " (" + tally[k].counts() + ")");
+  r.fourtakas_measured = tally[fourtakas].matched > 0;
   return r;
 }
 
 // Every production metric that misses, in the studies' alphabetical order.
-std::vector<Missed> missed_metrics(const std::string& studies_dir) {
-  std::vector<std::filesystem::path> verdicts;
-  if (std::filesystem::is_directory(studies_dir))
-    for (const auto& d : std::filesystem::directory_iterator(studies_dir))
-      if (std::filesystem::is_regular_file(d.path() / "verdict.json")) verdicts.push_back(d.path() / "verdict.json");
-  std::sort(verdicts.begin(), verdicts.end());
+std::vector<Missed> missed_metrics(const Verdicts& verdicts) {
   std::vector<Missed> out;
-  for (const auto& path : verdicts) {
-    std::ifstream in(path);
-    const nlohmann::json v = nlohmann::json::parse(in);
-    const std::string study = v.value("study", path.parent_path().filename().string());
+  for (const auto& [dir, v] : verdicts) {
+    const std::string study = v.value("study", dir);
     for (const auto& m : v["metrics"]) {
       const std::string name = m.value("name", std::string());
-      if (!m.value("pass", false) && production_metric(name)) out.push_back({study, name, metric_text(m)});
+      if (!m.value("pass", false) && scheme_of(name) == production) out.push_back({study, name, metric_text(m)});
     }
   }
   return out;
@@ -246,10 +253,7 @@ std::string tex_misses(const std::vector<Explanation>& explanations, const std::
 std::string beside_text(const Row& r) {
   std::string s;
   for (const std::string& o : r.others) s += (s.empty() ? "" : "; ") + o;
-  const bool fourtakas_measured = std::any_of(r.others.begin(), r.others.end(), [](const std::string& o) {
-    return o.rfind("fourtakas", 0) == 0;
-  });
-  if (!r.before.empty() && !fourtakas_measured) s += (s.empty() ? "" : "; ") + std::string("earlier production preset: ") + r.before;
+  if (!r.before.empty() && !r.fourtakas_measured) s += (s.empty() ? "" : "; ") + std::string("earlier production preset: ") + r.before;
   return s;
 }
 
@@ -299,8 +303,9 @@ Action add_claims_command(CLI::App& app) {
       std::cerr << "sphflume claims: " << a->claims << ": expected [[claim]] tables\n";
       return exit_bad_input;
     }
+    const Verdicts verdicts = read_verdicts(a->studies);
     std::vector<Row> rows;
-    for (const toml::node& n : *claims) rows.push_back(row_of(*n.as_table(), a->studies));
+    for (const toml::node& n : *claims) rows.push_back(row_of(*n.as_table(), verdicts));
     for (const Row& r : rows) {
       std::printf("%-9s %-22s %s\n          %s\n", r.verdict.c_str(), r.study.c_str(), r.thesis.c_str(), r.result.c_str());
       if (const std::string b = beside_text(r); !b.empty()) std::printf("          beside: %s\n", b.c_str());
@@ -319,7 +324,7 @@ Action add_claims_command(CLI::App& app) {
         return exit_bad_input;
       }
     }
-    const std::vector<Missed> unexplained = assign(explanations, missed_metrics(a->studies));
+    const std::vector<Missed> unexplained = assign(explanations, missed_metrics(verdicts));
     std::printf("\nWhat the production preset misses, and why:\n");
     for (const Explanation& e : explanations)
       if (!e.covers.empty())

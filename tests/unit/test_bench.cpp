@@ -19,9 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string bench(const fs::path& json, const std::string& options) {
-  const char* bin = std::getenv("SPHFLUME_BIN");
-  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set");
-  return test_support::run_command("cd " SPHFLUME_SOURCE_DIR " && " + std::string(bin) + " bench --scene scenes/demo.toml --rows 4 --threads 1 " +
+  const std::string bin = test_support::sphflume_bin();
+  return test_support::run_command("cd " SPHFLUME_SOURCE_DIR " && " + bin + " bench --scene scenes/demo.toml --rows 4 --threads 1 " +
              "--repeats 1 --seconds 0.02 --no-schemes --json " + json.string() + " " + options + " 2>&1");
 }
 }  // namespace

@@ -19,8 +19,7 @@ namespace fs = std::filesystem;
 
 
 BOOST_AUTO_TEST_CASE(rows_follow_the_verdicts) {
-  const char* bin = std::getenv("SPHFLUME_BIN");
-  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set");
+  const std::string bin = test_support::sphflume_bin();
   const fs::path dir = fs::temp_directory_path() / "sphflume_test_claims";
   fs::remove_all(dir);
   fs::create_directories(dir / "studies" / "open-boundary-type");
@@ -38,7 +37,7 @@ BOOST_AUTO_TEST_CASE(rows_follow_the_verdicts) {
   std::ofstream(dir / "studies" / "smoothing-length" / "verdict.json")
       << R"({"study": "smoothing-length", "form": "standard", "metrics": [
            {"name": "height at 1.2 dx", "value": 1.0, "tolerance": 2.0, "pass": true, "unit": "%"}], "findings": []})";
-  const std::string out = test_support::run_command(std::string(bin) + " claims --claims " + (dir / "claims.toml").string() + " --studies " +
+  const std::string out = test_support::run_command(bin + " claims --claims " + (dir / "claims.toml").string() + " --studies " +
                               (dir / "studies").string() + " --out " + (dir / "claims.tex").string());
   BOOST_TEST_MESSAGE(out);
   std::istringstream lines(out);
@@ -59,8 +58,7 @@ BOOST_AUTO_TEST_CASE(rows_follow_the_verdicts) {
 }
 
 BOOST_AUTO_TEST_CASE(a_comparison_is_judged_by_what_its_finding_says) {
-  const char* bin = std::getenv("SPHFLUME_BIN");
-  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set");
+  const std::string bin = test_support::sphflume_bin();
   const fs::path dir = fs::temp_directory_path() / "sphflume_test_claims_judge";
   fs::remove_all(dir);
   // One study per wording; each verdict passes every metric, so only the finding decides.
@@ -84,7 +82,7 @@ BOOST_AUTO_TEST_CASE(a_comparison_is_judged_by_what_its_finding_says) {
              "findings": ["thesis: not this one", ")" << cases[k].second << R"("]})";
   }
   claims.close();
-  const std::string out = test_support::run_command(std::string(bin) + " claims --claims " + dir.string() + ".toml --studies " + dir.string());
+  const std::string out = test_support::run_command(bin + " claims --claims " + dir.string() + ".toml --studies " + dir.string());
   BOOST_TEST_MESSAGE(out);
   std::istringstream lines(out);
   for (const auto& [verdict, finding] : cases) {
@@ -104,8 +102,7 @@ BOOST_AUTO_TEST_CASE(a_comparison_is_judged_by_what_its_finding_says) {
 // misses are not listed; an entry whose metrics pass is not shown; a bad entry is refused with
 // its file, line and key.
 BOOST_AUTO_TEST_CASE(every_production_miss_is_listed_with_its_cause) {
-  const char* bin = std::getenv("SPHFLUME_BIN");
-  BOOST_REQUIRE_MESSAGE(bin, "SPHFLUME_BIN is not set");
+  const std::string bin = test_support::sphflume_bin();
   const fs::path dir = fs::temp_directory_path() / "sphflume_test_claims_misses";
   fs::remove_all(dir);
   fs::create_directories(dir / "studies" / "wave-decay");
@@ -125,7 +122,7 @@ BOOST_AUTO_TEST_CASE(every_production_miss_is_listed_with_its_cause) {
   std::ofstream(dir / "misses.toml") << "[[miss]]\nstudy = \"wave-decay\"\nmetric = \"celerity error\"\nwhy = \"the kernel: h = 0.06 L\"\n"
                                         "tried = \"30 per depth: -0.67 %\"\n"
                                         "[[miss]]\nstudy = \"wave-decay\"\nmetric = \"decay per wavelength, modern\"\nwhy = \"stale\"\n";
-  const std::string cmd = std::string(bin) + " claims --claims " + (dir / "claims.toml").string() + " --studies " +
+  const std::string cmd = bin + " claims --claims " + (dir / "claims.toml").string() + " --studies " +
                           (dir / "studies").string() + " --misses " + (dir / "misses.toml").string() + " --out " +
                           (dir / "claims.tex").string();
   const std::string out = test_support::run_command(cmd);
