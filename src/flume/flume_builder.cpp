@@ -56,7 +56,7 @@ Point point_along(const std::vector<Point>& ring, double s) {
 
 // Where an obstacle's wall ring enters the bed (an obstacle's polygon reaches below the bed's
 // surface: a rectangle is sunk 2 dx into it, a block may stand on a raised bed), the ring's
-// samples every `step` from its start (`count` of them, at arc lengths 0, step, ...) are kept
+// samples every `step` from its start (`samples`, at arc lengths 0, step, ...) are kept
 // only above half a spacing over the bed's first wall layer, so on a steep face the first kept
 // one can lie up to 1.5 spacings along the ring from where the ring meets that layer. Where the
 // ring's line between the two passes farther than 0.7 spacings from every wall particle so far
@@ -67,8 +67,8 @@ Point point_along(const std::vector<Point>& ring, double s) {
 // slope's foot, where the bed's layer lies close under the ring) get no point, so their layout
 // is as it was to the bit.
 template <class Height>
-std::vector<Point> junction_points(const std::vector<Point>& ring, double step, std::size_t count, const Height& height,
-                                   const sph::WallParticles& walls) {
+std::vector<Point> junction_points(const std::vector<Point>& ring, double step, const std::vector<Point>& samples,
+                                   const Height& height, const sph::WallParticles& walls) {
   const double total = perimeter(ring);
   const auto wrap = [total](double s) { return s - total * std::floor(s / total); };
   // Where the ring crosses the layer: sign changes on a fine scan, refined by bisection.
@@ -85,8 +85,8 @@ std::vector<Point> junction_points(const std::vector<Point>& ring, double step, 
     crossings.push_back(0.5 * (a + b));
   }
   std::vector<double> kept;  // arc lengths of the samples kept
-  for (std::size_t j = 0; j < count; ++j)
-    if (height(point_along(ring, j * step)) > 0.5 * step) kept.push_back(j * step);
+  for (std::size_t j = 0; j < samples.size(); ++j)
+    if (height(samples[j]) > 0.5 * step) kept.push_back(j * step);
   std::vector<Point> out;
   if (crossings.size() < 2 || kept.empty()) return out;
   // From a crossing to the nearest kept sample in the direction `dir` (+1 along the ring, -1 back).
@@ -302,7 +302,7 @@ Flume::Flume(const FlumeSpec& spec) : spec_(spec) {
       const auto above_bed_layer = [&](const Point& p) { return p.y - (bed_height(spec_.bed, p.x) - 0.5 * dx); };
       for (const Point& p : pts)
         if (above_bed_layer(p) > 0.5 * ws) walls.add(p.x, p.y, 0);
-      for (const Point& p : junction_points(ring, ws, pts.size(), above_bed_layer, walls)) walls.add(p.x, p.y, 0);
+      for (const Point& p : junction_points(ring, ws, pts, above_bed_layer, walls)) walls.add(p.x, p.y, 0);
     }
   }
 
