@@ -108,6 +108,7 @@ add_library(sphflume_core STATIC
   src/flume/gauges.cpp
   src/flume/piston.cpp
   src/flume/simulation.cpp
+  src/flume/samples.cpp
   src/flume/wave_heights.cpp
   src/flume/standing_wave.cpp
   src/flume/calibration.cpp
@@ -205,6 +206,7 @@ sphflume_test(test_reference_tank unit tests/unit/test_reference_tank.cpp)
 sphflume_test(test_effects unit tests/unit/test_effects.cpp)
 sphflume_test(test_scene_claims unit tests/unit/test_scene_claims.cpp)
 sphflume_test(test_flume_builder unit tests/unit/test_flume_builder.cpp)
+sphflume_test(test_output_sampling unit tests/unit/test_output_sampling.cpp)
 sphflume_test(test_integrators unit tests/unit/test_integrators.cpp)
 sphflume_test(test_gauges unit tests/unit/test_gauges.cpp)
 sphflume_test(test_scene_errors unit tests/unit/test_scene_errors.cpp)

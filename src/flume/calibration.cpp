@@ -16,9 +16,9 @@ struct GaugeRecord : RunObserver {
   std::size_t gauge;
   std::vector<double> t, eta;
   explicit GaugeRecord(std::size_t g) : gauge(g) {}
-  void on_gauges(const Flume& f) override {
-    t.push_back(f.solver().time());
-    eta.push_back(f.gauge_elevations()[gauge]);
+  void on_gauges(const GaugeSample& s) override {
+    t.push_back(s.t);
+    eta.push_back(s.eta[gauge]);
   }
 };
 }  // namespace

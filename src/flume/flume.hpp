@@ -12,6 +12,31 @@
 
 namespace flume {
 
+// What a run records at one output time (flume::run hands these to its observer). When an output
+// time falls inside a step, run() makes it by linear interpolation between the samples before
+// and after the step (between_samples): the step is not shortened to land on it.
+struct GaugeSample {
+  double t = 0;                 // [s]
+  std::vector<double> eta;      // per gauge, above its zero [m]
+  std::vector<double> probes;   // u [m/s], v [m/s], p [Pa] per probe
+  std::vector<double> runup;    // per run-up gauge, above its zero [m]
+  double fluid_front_x = 0;     // the largest fluid x [m]
+  // The paddle's displacement, velocity and acceleration (a piston), then its active
+  // absorption's correction and the incoming wave it estimates [m] (with absorption).
+  std::vector<double> paddle;
+};
+struct EnergySample {
+  double t = 0;
+  double kinetic = 0, potential = 0, elastic = 0;  // [J/m] (Flume::Energy)
+  double max_speed_mps = 0;
+  double wall_work_J = 0, wall_exchange_J = 0;     // sph::Solver's, per metre of width
+  long wall_penetrations = 0;                      // (interpolated: the larger of the two)
+  double total() const { return kinetic + potential + elastic; }
+};
+// The linear interpolation of a and b (a.t < b.t) at t.
+GaugeSample between_samples(const GaugeSample& a, const GaugeSample& b, double t);
+EnergySample between_samples(const EnergySample& a, const EnergySample& b, double t);
+
 class Flume {
  public:
   explicit Flume(const FlumeSpec& spec);
@@ -73,6 +98,9 @@ class Flume {
   // energy the weakly-compressible fluid stores by compression (Tait EOS).
   struct Energy { double kinetic, potential, elastic; double total() const { return kinetic + potential + elastic; } };
   Energy energy() const;
+  // Every gauge, probe and run-up gauge, the fluid's front and the paddle, now.
+  GaugeSample gauge_sample() const;
+  EnergySample energy_sample() const;  // energy, largest speed, the walls' work, penetrations now
 
  private:
   long count_outside(bool with_obstacles) const;

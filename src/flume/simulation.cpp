@@ -34,15 +34,40 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
       frames{sched.frame_interval_s, cur.frame_k}, checkpoints{sched.checkpoint_interval_s, cur.checkpoint_k};
   const double T = sched.duration_s;
   const double eps = 1e-9 * std::max(1.0, T);
+  // The gauge and energy samples at the solver's time, taken once (the samples at a step's end
+  // serve the outputs due then and, if needed, the next step's start).
+  GaugeSample gauge_before, gauge_now;
+  EnergySample energy_before, energy_now;
+  gauge_now.t = energy_now.t = std::numeric_limits<double>::quiet_NaN();
+  auto gauge_sample_now = [&]() -> const GaugeSample& {
+    if (!(gauge_now.t == solver.time())) gauge_now = flume.gauge_sample();
+    return gauge_now;
+  };
+  auto energy_sample_now = [&]() -> const EnergySample& {
+    if (!(energy_now.t == solver.time())) energy_now = flume.energy_sample();
+    return energy_now;
+  };
+  auto record_energy = [&](const EnergySample& e) {
+    cur.max_wall_penetrations = std::max(cur.max_wall_penetrations, e.wall_penetrations);
+    cur.max_speed_mps = std::max(cur.max_speed_mps, e.max_speed_mps);
+    obs.on_energy(e);
+    ++energy.k;
+  };
+  // The outputs due at the solver's time t (within eps).
   auto fire = [&](double t) {
-    if (gauges.active() && t >= gauges.next() - eps) { obs.on_gauges(flume); ++gauges.k; }
-    if (energy.active() && t >= energy.next() - eps) {
-      obs.on_energy(flume);
-      cur.max_wall_penetrations = std::max(cur.max_wall_penetrations, flume.wall_penetrations());
-      cur.max_speed_mps = std::max(cur.max_speed_mps, flume.max_fluid_speed());
-      ++energy.k;
-    }
+    if (gauges.active() && t >= gauges.next() - eps) { obs.on_gauges(gauge_sample_now()); ++gauges.k; }
+    if (energy.active() && t >= energy.next() - eps) record_energy(energy_sample_now());
     if (frames.active() && t >= frames.next() - eps) { obs.on_frame(flume, static_cast<int>(frames.k)); ++frames.k; }
+  };
+  // The gauge and energy outputs due inside the step just taken, before its end t1 - eps: linear
+  // interpolation between the samples at its start and its end, so that the step was not cut to
+  // land on them.
+  auto interpolate_inside = [&](double t1) {
+    while (gauges.active() && gauges.next() < t1 - eps) {
+      obs.on_gauges(between_samples(gauge_before, gauge_sample_now(), gauges.next()));
+      ++gauges.k;
+    }
+    while (energy.active() && energy.next() < t1 - eps) record_energy(between_samples(energy_before, energy_sample_now(), energy.next()));
   };
   auto checkpoint = [&] {
     cur.wall_time_s = wall_s();
@@ -69,13 +94,23 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
   }
   double last_progress = 0;
   while (solver.health().ok && solver.time() < T - eps) {
-    const double target = std::min({T, gauges.next(), energy.next(), frames.next()});
-    const sph::Health& h = solver.step(target - solver.time());
+    // Steps end exactly on the run's end and on every frame (a frame is the particles as they
+    // are). Two steps share what is left before one when it is less than two steps, so that
+    // no sliver of a step is left.
+    const double t0 = solver.time();
+    const double landing = std::min(T, frames.next()) - t0;
+    const double bound = solver.time_step_bound().dt;
+    const double step = bound < landing && landing < 2 * bound ? 0.5 * landing : std::min(bound, landing);
+    const double t1 = t0 + step;
+    if (gauges.active() && gauges.next() < t1 - eps) gauge_before = gauge_sample_now();
+    if (energy.active() && energy.next() < t1 - eps) energy_before = energy_sample_now();
+    const sph::Health& h = solver.step(step);
     if (!h.ok) break;
     if (sph::Health fh = flume.after_step(); !fh.ok) {
       solver.stop_unhealthy(std::move(fh));
       break;
     }
+    interpolate_inside(solver.time());
     const sph::TimeStepInfo& dt = solver.last_time_step();
     auto& ts = cur.time_step;
     ts.min_dt_s = std::min(ts.min_dt_s, dt.dt);

@@ -1,6 +1,9 @@
-// The one run loop: steps the solver to the end time, landing exactly on the sampling
-// times of gauges, energy and frames, and hands each sample to an observer (the CLI writes
-// files, tests keep numbers in memory). A failed health check stops the loop; so does a stop
+// The one run loop: steps the solver to the end time, landing exactly on the end and on every
+// frame, and hands each sample to an observer (the CLI writes files, tests keep numbers in
+// memory). Gauge and energy samples due inside a step are interpolated linearly between the
+// step's two ends (flume::between_samples): the Courant step is not cut for them, and their
+// error is at most that of linear interpolation over one step, (dt^2 / 8) |d2 eta / dt2|: at n
+// steps a wave period, pi^2 / (4 n^2) of the wave's height (7e-6 on the demo, 600 steps a period). A failed health check stops the loop; so does a stop
 // request (SIGINT/SIGTERM in the CLI), after a checkpoint. Checkpoints do not change the
 // steps: a run with them, without them, or resumed from one takes the same steps.
 #pragma once
@@ -44,8 +47,8 @@ struct RunCursor {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  virtual void on_gauges(const Flume&) {}
-  virtual void on_energy(const Flume&) {}
+  virtual void on_gauges(const GaugeSample&) {}
+  virtual void on_energy(const EnergySample&) {}
   virtual void on_frame(const Flume&, int /*index*/) {}
   virtual void on_progress(const Flume&, double /*fraction*/, double /*wall_s*/) {}
   // A checkpoint is due (by the schedule, or because a stop was requested).

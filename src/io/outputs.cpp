@@ -39,35 +39,23 @@ RunWriter::RunWriter(const std::string& dir, const flume::Flume& flume, bool pro
   if (spec.output.frame_interval_s > 0) std::filesystem::create_directories(dir + "/frames");
 }
 
-void RunWriter::on_gauges(const flume::Flume& f) {
-  const double t = f.solver().time();
-  const auto eta = f.gauge_elevations();
-  for (std::size_t k = 0; k < eta.size(); ++k) gauge_eta[k].push_back(eta[k]);
-  gauge_t.push_back(t);
-  const auto& fluid = f.solver().fluid();
-  fluid_front_x.push_back(fluid.size() ? *std::max_element(fluid.x.begin(), fluid.x.end()) : 0.0);
+void RunWriter::on_gauges(const flume::GaugeSample& s) {
+  for (std::size_t k = 0; k < s.eta.size(); ++k) gauge_eta[k].push_back(s.eta[k]);
+  gauge_t.push_back(s.t);
+  fluid_front_x.push_back(s.fluid_front_x);
   if (piston_) {
-    const sph::RigidState m = f.paddle_motion(t);
-    for (double v : {t, m.dx, m.vx, m.ax}) paddle_rows_.push_back(v);
-    if (const auto* a = f.absorption()) {
-      const sph::RigidState c = a->correction(t);
-      for (double v : {c.dx, a->incoming_m()}) paddle_rows_.push_back(v);
-    }
+    paddle_rows_.push_back(s.t);
+    paddle_rows_.insert(paddle_rows_.end(), s.paddle.begin(), s.paddle.end());
   }
-  if (!runup_names_.empty()) {
-    const auto R = f.runup_heights();
-    for (std::size_t k = 0; k < R.size(); ++k) runup_m[k].push_back(R[k]);
-  }
+  for (std::size_t k = 0; k < s.runup.size(); ++k) runup_m[k].push_back(s.runup[k]);
   if (!probe_names_.empty()) {
-    probe_rows_.push_back(t);
-    for (double v : f.probe_readings()) probe_rows_.push_back(v);
+    probe_rows_.push_back(s.t);
+    probe_rows_.insert(probe_rows_.end(), s.probes.begin(), s.probes.end());
   }
 }
 
-void RunWriter::on_energy(const flume::Flume& f) {
-  const auto e = f.energy();
-  for (double v : {f.solver().time(), e.kinetic, e.potential, e.total(), e.elastic, f.max_fluid_speed(),
-                   f.solver().wall_work(), f.solver().wall_exchange()})
+void RunWriter::on_energy(const flume::EnergySample& e) {
+  for (double v : {e.t, e.kinetic, e.potential, e.total(), e.elastic, e.max_speed_mps, e.wall_work_J, e.wall_exchange_J})
     energy_rows_.push_back(v);
 }
 

@@ -24,8 +24,8 @@ using AtomicTextFile = AtomicFile;  // text: 9 significant digits
 class RunWriter : public flume::RunObserver {
  public:
   RunWriter(const std::string& dir, const flume::Flume& flume, bool progress_bar);
-  void on_gauges(const flume::Flume&) override;
-  void on_energy(const flume::Flume&) override;
+  void on_gauges(const flume::GaugeSample&) override;
+  void on_energy(const flume::EnergySample&) override;
   void on_frame(const flume::Flume&, int index) override;
   void on_progress(const flume::Flume&, double fraction, double wall_s) override;
   // Writes DIR/checkpoint.bin (header, solver state, cursor, these series) and the files so far.

@@ -42,25 +42,21 @@ struct Recorder : flume::RunObserver {
   void on_frame(const flume::Flume& f, int frame) override {
     if (*hook) (*hook)(index, f, frame);
   }
-  void on_gauges(const flume::Flume& f) override {
-    const auto e = f.gauge_elevations();
-    r->eta.resize(e.size());
-    r->t.push_back(f.solver().time());
-    for (std::size_t k = 0; k < e.size(); ++k) r->eta[k].push_back(e[k]);
-    const auto p = f.probe_readings();
-    r->probe.resize(p.size());
-    for (std::size_t k = 0; k < p.size(); ++k) r->probe[k].push_back(p[k]);
-    const auto R = f.runup_heights();
-    r->runup.resize(R.size());
-    for (std::size_t k = 0; k < R.size(); ++k) r->runup[k].push_back(R[k]);
-    const auto& fl = f.solver().fluid();
-    r->x_max.push_back(fl.size() ? *std::max_element(fl.x.begin(), fl.x.end()) : 0.0);
+  void on_gauges(const flume::GaugeSample& s) override {
+    r->eta.resize(s.eta.size());
+    r->t.push_back(s.t);
+    for (std::size_t k = 0; k < s.eta.size(); ++k) r->eta[k].push_back(s.eta[k]);
+    r->probe.resize(s.probes.size());
+    for (std::size_t k = 0; k < s.probes.size(); ++k) r->probe[k].push_back(s.probes[k]);
+    r->runup.resize(s.runup.size());
+    for (std::size_t k = 0; k < s.runup.size(); ++k) r->runup[k].push_back(s.runup[k]);
+    r->x_max.push_back(s.fluid_front_x);
   }
-  void on_energy(const flume::Flume& f) override {
-    r->energy_t.push_back(f.solver().time());
-    r->energy.push_back(f.energy().total());
-    r->wall_work.push_back(f.solver().wall_work());
-    r->wall_exchange.push_back(f.solver().wall_exchange());
+  void on_energy(const flume::EnergySample& e) override {
+    r->energy_t.push_back(e.t);
+    r->energy.push_back(e.total());
+    r->wall_work.push_back(e.wall_work_J);
+    r->wall_exchange.push_back(e.wall_exchange_J);
   }
 };
 }  // namespace

@@ -59,8 +59,8 @@ frame_interval_s = 0
 
 struct Record : flume::RunObserver {
   std::vector<double> eta;
-  void on_gauges(const flume::Flume& f) override {
-    for (double e : f.gauge_elevations()) eta.push_back(e);
+  void on_gauges(const flume::GaugeSample& s) override {
+    for (double e : s.eta) eta.push_back(e);
   }
 };
 

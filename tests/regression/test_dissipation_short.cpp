@@ -23,9 +23,9 @@ namespace {
 struct Recorder : flume::RunObserver {
   int gauge = 0;
   std::vector<double> t, eta;
-  void on_gauges(const flume::Flume& f) override {
-    t.push_back(f.solver().time());
-    eta.push_back(f.gauge_elevations().at(gauge));
+  void on_gauges(const flume::GaugeSample& s) override {
+    t.push_back(s.t);
+    eta.push_back(s.eta.at(gauge));
   }
 };
 

@@ -22,11 +22,10 @@ namespace {
 struct Recorder : flume::RunObserver {
   std::vector<double> t;
   std::vector<std::vector<double>> eta;
-  void on_gauges(const flume::Flume& f) override {
-    t.push_back(f.solver().time());
-    const auto e = f.gauge_elevations();
-    eta.resize(e.size());
-    for (std::size_t k = 0; k < e.size(); ++k) eta[k].push_back(e[k]);
+  void on_gauges(const flume::GaugeSample& s) override {
+    t.push_back(s.t);
+    eta.resize(s.eta.size());
+    for (std::size_t k = 0; k < s.eta.size(); ++k) eta[k].push_back(s.eta[k]);
   }
 };
 

@@ -39,9 +39,9 @@ frame_interval_s = 0
 struct Watch : flume::RunObserver {
   double max_speed = 0;
   double max_abs_eta = 0;
-  void on_energy(const flume::Flume& f) override { max_speed = std::max(max_speed, f.max_fluid_speed()); }
-  void on_gauges(const flume::Flume& f) override {
-    for (double e : f.gauge_elevations()) max_abs_eta = std::max(max_abs_eta, std::abs(e));
+  void on_energy(const flume::EnergySample& e) override { max_speed = std::max(max_speed, e.max_speed_mps); }
+  void on_gauges(const flume::GaugeSample& s) override {
+    for (double e : s.eta) max_abs_eta = std::max(max_abs_eta, std::abs(e));
   }
 };
 }  // namespace

@@ -21,19 +21,10 @@ namespace {
 struct Recorder : flume::RunObserver {
   std::vector<double> t;
   std::vector<std::vector<double>> eta;
-  std::vector<double> sponge_in, sponge_end;  // raw elevations at the sponge's entrance and end
-  double x_in = 0, x_end = 0;
-  void on_gauges(const flume::Flume& f) override {
-    t.push_back(f.solver().time());
-    const auto e = f.gauge_elevations();
-    eta.resize(e.size());
-    for (std::size_t k = 0; k < e.size(); ++k) eta[k].push_back(e[k]);
-    auto at = [&](double x) {
-      return flume::free_surface_elevation(f.solver().fluid(), f.spec().kernel, f.smoothing_length(), f.spacing(), x,
-                                           f.bed_y(x), f.still_level()).elevation_m;
-    };
-    sponge_in.push_back(at(x_in));
-    sponge_end.push_back(at(x_end));
+  void on_gauges(const flume::GaugeSample& s) override {
+    t.push_back(s.t);
+    eta.resize(s.eta.size());
+    for (std::size_t k = 0; k < s.eta.size(); ++k) eta[k].push_back(s.eta[k]);
   }
 };
 // rms about the mean over t >= t0.
@@ -49,11 +40,21 @@ double rms_after(const std::vector<double>& t, const std::vector<double>& v, dou
 BOOST_AUTO_TEST_CASE(modern_preset_wave_meets_the_scheme_goals_at_ten_per_depth) {
   const auto spec = io::load_scene(SPHFLUME_SOURCE_DIR "/studies/wave-decay/quick.toml",
                                    {"scene.preset=\"modern\"", "resolution.particles_per_depth=10"});
-  flume::Flume fl(spec);
+  // Two more gauges, raw elevations at the sponge's entrance and 0.5 m before the end wall.
+  auto with_sponge_gauges = spec;
+  for (double x : {spec.length_m - spec.absorber.length_m, spec.length_m - 0.5}) {
+    flume::GaugeSpec g;
+    g.name = "sponge";
+    g.x_m = x;
+    g.zero = flume::GaugeSpec::Zero::Still;
+    with_sponge_gauges.gauges.push_back(g);
+  }
+  flume::Flume fl(with_sponge_gauges);
   Recorder rec;
-  rec.x_in = spec.length_m - spec.absorber.length_m;
-  rec.x_end = spec.length_m - 0.5;
-  const auto res = flume::run(fl, flume::schedule_of(spec), rec);
+  const auto res = flume::run(fl, flume::schedule_of(with_sponge_gauges), rec);
+  BOOST_REQUIRE(rec.eta.size() == spec.gauges.size() + 2);
+  const std::vector<double> sponge_in = rec.eta[spec.gauges.size()], sponge_end = rec.eta[spec.gauges.size() + 1];
+  rec.eta.resize(spec.gauges.size());
   BOOST_REQUIRE_MESSAGE(res.health.ok, res.health.detail);
   BOOST_TEST(res.max_wall_penetrations == 0);
   const auto d = flume::wave_decay(spec, rec.t, rec.eta);
@@ -67,7 +68,7 @@ BOOST_AUTO_TEST_CASE(modern_preset_wave_meets_the_scheme_goals_at_ten_per_depth)
   BOOST_TEST(std::abs(d.celerity_error_percent) <= 1.0);
   for (std::size_t k = 1; k < d.H.size(); ++k) BOOST_TEST(d.H[k] < d.H[k - 1] * 1.01, "height grows at x = " << d.x[k]);
   const double t0 = spec.duration_s - 4 * spec.wavemaker.period_s;
-  const double in = rms_after(rec.t, rec.sponge_in, t0), end = rms_after(rec.t, rec.sponge_end, t0);
+  const double in = rms_after(rec.t, sponge_in, t0), end = rms_after(rec.t, sponge_end, t0);
   BOOST_TEST_MESSAGE("sponge: rms elevation " << in << " m at its entrance, " << end << " m 0.5 m before the wall");
   BOOST_TEST(in > 0.2 * 0.0628 / std::sqrt(8.0));  // the wave has arrived (rms of a sine of H/2 is H / sqrt 8)
   BOOST_TEST(end < 0.2 * in);

@@ -17,8 +17,8 @@
 namespace {
 struct Energy : flume::RunObserver {
   double e0 = NAN, e1 = NAN;
-  void on_energy(const flume::Flume& f) override {
-    const double e = f.energy().total();
+  void on_energy(const flume::EnergySample& s) override {
+    const double e = s.total();
     if (std::isnan(e0)) e0 = e;
     e1 = e;
   }

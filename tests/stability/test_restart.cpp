@@ -40,8 +40,8 @@ std::string slurp(const fs::path& p) {
 struct StopAfter : io::RunWriter {
   StopAfter(const std::string& dir, const flume::Flume& f, int n, volatile std::sig_atomic_t* flag)
       : io::RunWriter(dir, f, false), left(n), stop(flag) {}
-  void on_gauges(const flume::Flume& f) override {
-    io::RunWriter::on_gauges(f);
+  void on_gauges(const flume::GaugeSample& s) override {
+    io::RunWriter::on_gauges(s);
     if (--left == 0) *stop = 1;
   }
   int left;

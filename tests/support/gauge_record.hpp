@@ -9,11 +9,10 @@ namespace test_support {
 struct GaugeRecord : flume::RunObserver {
   std::vector<double> t;
   std::vector<std::vector<double>> eta;  // per gauge
-  void on_gauges(const flume::Flume& f) override {
-    const auto e = f.gauge_elevations();
-    eta.resize(e.size());
-    t.push_back(f.solver().time());
-    for (std::size_t k = 0; k < e.size(); ++k) eta[k].push_back(e[k]);
+  void on_gauges(const flume::GaugeSample& s) override {
+    eta.resize(s.eta.size());
+    t.push_back(s.t);
+    for (std::size_t k = 0; k < s.eta.size(); ++k) eta[k].push_back(s.eta[k]);
   }
 };
 

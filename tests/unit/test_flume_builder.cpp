@@ -417,7 +417,7 @@ BOOST_AUTO_TEST_CASE(gauge_zero_choices) {
   flume::Flume fl(spec);
   struct First : flume::RunObserver {
     std::vector<std::vector<double>> rows;
-    void on_gauges(const flume::Flume& f) override { rows.push_back(f.gauge_elevations()); }
+    void on_gauges(const flume::GaugeSample& s) override { rows.push_back(s.eta); }
   } rec;
   const auto res = flume::run(fl, flume::schedule_of(spec), rec);
   BOOST_REQUIRE(res.health.ok);

@@ -6,10 +6,10 @@
 //              along the bed, the end walls, the obstacles' outlines and the structure;
 //   steps:     (settle_s + duration_s) / dt, dt = courant h / (c0 + v) (the Courant
 //              condition of sph/time_step.hpp) with v = max(sqrt(g d), paddle speed), capped at max_dt_s,
-//              plus one step per sampling instant (the solver shortens a step to land on it).
+//              plus one step per frame (the run lands a step on each; gauge and energy
+//              samples between steps are interpolated, flume/simulation.hpp).
 // The viscous and force conditions and the artificial viscosity's signal speed can only
-// shorten dt, the sampling instants often fall on a step's end anyway: the two demo scenes
-// came within 10 % of their runs (docs/scene-format.md).
+// shorten dt: the two demo scenes came within 10 % of their runs (docs/scene-format.md).
 #include <cstdio>
 
 #include "flume/piston.hpp"
@@ -62,8 +62,7 @@ RunCostEstimate estimate_run_cost(const flume::FlumeSpec& s) {
   const double h = s.smoothing_ratio * s.spacing_m;
   e.time_step_s = std::min(s.time_step.courant * h / (e.sound_speed_mps + v), s.time_step.max_dt_s);
   e.steps = (s.settle_s + s.duration_s) / e.time_step_s;
-  for (double interval : {s.output.gauge_interval_s, s.output.energy_interval_s, s.output.frame_interval_s})
-    if (interval > 0) e.steps += s.duration_s / interval;
+  if (s.output.frame_interval_s > 0) e.steps += s.duration_s / s.output.frame_interval_s;
   e.particles = scene::particle_estimate(s);
   return e;
 }
