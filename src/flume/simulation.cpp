@@ -1,6 +1,7 @@
 #include "flume/simulation.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -62,12 +63,16 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
   // The gauge and energy outputs due inside the step just taken, before its end t1 - eps: linear
   // interpolation between the samples at its start and its end, so that the step was not cut to
   // land on them.
-  auto interpolate_inside = [&](double t1) {
+  auto interpolate_inside = [&]([[maybe_unused]] double t0, double t1) {
     while (gauges.active() && gauges.next() < t1 - eps) {
+      assert(gauge_before.t == t0);
       obs.on_gauges(between_samples(gauge_before, gauge_sample_now(), gauges.next()));
       ++gauges.k;
     }
-    while (energy.active() && energy.next() < t1 - eps) record_energy(between_samples(energy_before, energy_sample_now(), energy.next()));
+    while (energy.active() && energy.next() < t1 - eps) {
+      assert(energy_before.t == t0);
+      record_energy(between_samples(energy_before, energy_sample_now(), energy.next()));
+    }
   };
   auto checkpoint = [&] {
     cur.wall_time_s = wall_s();
@@ -110,7 +115,7 @@ RunResult run(Flume& flume, const RunSchedule& sched, RunObserver& obs, RunCurso
       solver.stop_unhealthy(std::move(fh));
       break;
     }
-    interpolate_inside(solver.time());
+    interpolate_inside(t0, solver.time());
     const sph::TimeStepInfo& dt = solver.last_time_step();
     auto& ts = cur.time_step;
     ts.min_dt_s = std::min(ts.min_dt_s, dt.dt);
