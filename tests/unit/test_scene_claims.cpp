@@ -98,16 +98,16 @@ BOOST_AUTO_TEST_CASE(a_false_claim_is_caught) {
 
 BOOST_AUTO_TEST_CASE(a_preset_time_step_key_survives_the_scene_own_time_step_table) {
   // A preset's [physics.time_step] keys are defaults key by key: a scene that sets one key of
-  // that table keeps the preset's others (modern's Courant number 0.35, docs/performance.md).
+  // that table keeps the preset's others (modern's Courant number 0.25, docs/performance.md).
   const auto scene = [](const std::string& preset, const std::string& time_step) {
     return io::parse_scene("[scene]\nname = \"t\"\nduration_s = 1.0\npreset = \"" + preset +
                                "\"\n[fluid]\ndepth_m = 0.5\n[resolution]\nparticles_per_depth = 8\n[tank]\nlength_m = 4.0\n" +
                                time_step,
                            "test.toml");
   };
-  BOOST_TEST(scene("modern", "").time_step.courant == 0.35);
+  BOOST_TEST(scene("modern", "").time_step.courant == 0.25);
   const flume::FlumeSpec own_max = scene("modern", "[physics.time_step]\nmax_dt_s = 0.005\n");
-  BOOST_TEST(own_max.time_step.courant == 0.35);
+  BOOST_TEST(own_max.time_step.courant == 0.25);
   BOOST_TEST(own_max.time_step.max_dt_s == 0.005);
   BOOST_TEST(scene("modern", "[physics.time_step]\ncourant = 0.2\n").time_step.courant == 0.2);
   BOOST_TEST(scene("thesis", "[physics.time_step]\nmax_dt_s = 0.005\n").time_step.courant == 0.25);
@@ -119,5 +119,5 @@ BOOST_AUTO_TEST_CASE(a_preset_time_step_key_survives_the_scene_own_time_step_tab
   BOOST_TEST(scene("modern", without_diffusion + "[physics.time_step]\ncourant = 0.3\n").time_step.courant == 0.3);
   BOOST_TEST(scene("modern", "[physics]\neffects = [\"gravity\", \"laminar_viscosity\", \"delta_sph\", "
                              "\"lennard_jones_wall\", \"dummy_particle_walls\"]\n")
-                 .time_step.courant == 0.35);
+                 .time_step.courant == 0.25);
 }
